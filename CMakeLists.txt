@@ -1,0 +1,117 @@
+cmake_minimum_required(VERSION 3.20)
+project(frenetkit VERSION 0.1.0 LANGUAGES C)
+
+# C11 without extensions everywhere; C++ only for the adapters.
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(FK_WERROR "Treat warnings as errors (CI)" OFF)
+option(FK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FK_WITH_VTK "Build the VTK adapter and the frenetkit CLI" ON)
+option(BUILD_SHARED_LIBS "Build shared libraries (default: static)" OFF)
+
+set(FK_WARNINGS -Wall -Wextra -Wpedantic -Wfloat-conversion -Wshadow)
+if(FK_WERROR)
+  list(APPEND FK_WARNINGS -Werror)
+endif()
+# Kept in variables: tests/consumer builds programs against the installed
+# library and must compile and link them with the same sanitizer runtime.
+set(FK_SANITIZE_COMPILE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+set(FK_SANITIZE_LINK_FLAGS -fsanitize=address,undefined)
+if(FK_SANITIZE)
+  add_compile_options(${FK_SANITIZE_COMPILE_FLAGS})
+  add_link_options(${FK_SANITIZE_LINK_FLAGS})
+endif()
+
+include(GNUInstallDirs)
+# Installed programs find our shared libraries (if BUILD_SHARED_LIBS) through
+# $ORIGIN, and VTK/ParaView's through the link path they were built with.
+if(NOT DEFINED CMAKE_INSTALL_RPATH)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+
+# ---- core: C11 + libm only -------------------------------------------------
+file(GLOB FK_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.c curves/*.c)
+add_library(frenetkit ${FK_CORE_SOURCES})
+add_library(frenetkit::frenetkit ALIAS frenetkit)
+target_include_directories(frenetkit PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_options(frenetkit PRIVATE ${FK_WARNINGS})
+target_link_libraries(frenetkit PUBLIC m)
+# PIC even when static, so the archive can go into a shared object (the VTK
+# adapter, a ParaView plugin, a Python extension).
+set_target_properties(frenetkit PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR})
+
+# ---- VTK adapter and CLI ---------------------------------------------------
+if(FK_WITH_VTK)
+  enable_language(CXX)
+  add_subdirectory(src/vtk)
+  add_subdirectory(src/cli)
+endif()
+
+# ---- install and export ------------------------------------------------------
+# Exported (find_package(frenetkit) / pkg-config frenetkit): the core only, as
+# frenetkit::frenetkit. The VTK adapter is an implementation detail of the CLI:
+# it is installed only when it is a shared library the CLI needs at run time,
+# and is not exported, so consumers of the core never need VTK.
+set(FK_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/frenetkit)
+install(TARGETS frenetkit EXPORT frenetkitTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The adapter's headers stay out: its library is not exported.
+install(DIRECTORY include/frenetkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.h"
+  PATTERN "vtk_writer.h" EXCLUDE PATTERN "frames_vtp.h" EXCLUDE)
+if(TARGET frenetkit_vtk)
+  get_target_property(fk_vtk_type frenetkit_vtk TYPE)
+  if(fk_vtk_type STREQUAL "SHARED_LIBRARY")
+    install(TARGETS frenetkit_vtk LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  endif()
+endif()
+if(TARGET frenetkit_cli)
+  install(TARGETS frenetkit_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+install(EXPORT frenetkitTargets NAMESPACE frenetkit:: DESTINATION ${FK_CMAKEDIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/frenetkitConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/frenetkitConfig.cmake INSTALL_DESTINATION ${FK_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/frenetkitConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/frenetkitConfig.cmake
+  ${PROJECT_BINARY_DIR}/frenetkitConfigVersion.cmake DESTINATION ${FK_CMAKEDIR})
+
+# frenetkit.pc is relocatable: prefix is found from the .pc file's own place,
+# so `cmake --install --prefix X` (tests/consumer does this) gives a working
+# file for X. Absolute LIBDIR/INCLUDEDIR are used as they are.
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(FK_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+  file(RELATIVE_PATH FK_PC_UP /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p)
+  string(REGEX REPLACE "/$" "" FK_PC_UP "${FK_PC_UP}")
+  set(FK_PC_PREFIX "\${pcfiledir}/${FK_PC_UP}")
+endif()
+foreach(d LIBDIR INCLUDEDIR)
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_${d}}")
+    set(FK_PC_${d} "${CMAKE_INSTALL_${d}}")
+  else()
+    set(FK_PC_${d} "\${prefix}/${CMAKE_INSTALL_${d}}")
+  endif()
+endforeach()
+configure_file(cmake/frenetkit.pc.in ${PROJECT_BINARY_DIR}/frenetkit.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/frenetkit.pc
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# ---- tests (after every target they may refer to) ---------------------------
+enable_testing()
+add_subdirectory(tests)

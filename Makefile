@@ -1,0 +1,57 @@
+# frenetkit: thin wrapper over CMake. `make demo`, `make test`, `make bench`,
+# `make install PREFIX=...`, `make clean`. Two cores: -j2.
+BUILD      ?= build
+ASAN_BUILD ?= build-asan
+BUILD_TYPE ?= RelWithDebInfo
+JOBS       ?= 2
+PREFIX     ?= /usr/local
+BENCH      ?= $(BUILD)/frenetkit_bench
+CMAKE      ?= cmake
+CTEST      ?= ctest
+
+# Sanitized test runs: any UB or ASan report aborts with a stack; leaks in our
+# own code are errors; cmake/lsan.supp names the third-party ones let through.
+SAN_ENV := ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1 \
+           UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+           LSAN_OPTIONS=suppressions=$(CURDIR)/cmake/lsan.supp:print_suppressions=0
+
+.PHONY: all deps configure build demo test test-plain test-asan bench install clean
+all: build
+
+deps:
+	bash scripts/ensure-deps.sh
+
+configure: deps
+	$(CMAKE) -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE)
+
+build: configure
+	$(CMAKE) --build $(BUILD) -j$(JOBS)
+
+demo: build
+	@mkdir -p output
+	$(BUILD)/frenetkit analyze helix -o output
+	$(BUILD)/frenetkit analyze twisted_cubic -o output
+	$(BUILD)/frenetkit analyze viviani -o output
+
+test: test-plain test-asan
+
+test-plain: deps
+	$(CMAKE) -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DFK_WERROR=ON
+	$(CMAKE) --build $(BUILD) -j$(JOBS)
+	cd $(BUILD) && $(CTEST) --output-on-failure -j$(JOBS)
+
+test-asan: deps
+	$(CMAKE) -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DFK_SANITIZE=ON -DFK_WERROR=ON
+	$(CMAKE) --build $(ASAN_BUILD) -j$(JOBS)
+	cd $(ASAN_BUILD) && $(SAN_ENV) $(CTEST) --output-on-failure -j$(JOBS)
+
+bench: build
+	@test -x $(BENCH) || { echo "bench: no $(BENCH); is the bench target built?" >&2; exit 1; }
+	$(BENCH)
+
+install: build
+	$(CMAKE) --install $(BUILD) --prefix $(PREFIX)
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD)
+	find output -mindepth 1 ! -name .gitignore -delete

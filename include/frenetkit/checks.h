@@ -1,0 +1,77 @@
+/* frenetkit/checks.h -- what the chapter claims about a curve's frames,
+ * measured.
+ *
+ *   fk_closure fk_frames_closure(const fk_frames *f);
+ *   int fk_lift_closed(fk_quat q_first, fk_quat q_last);
+ *   fk_status fk_limit_table(fk_alpha_fn alpha, const void *ctx, int order,
+ *                            fk_vec3 N_inf, fk_vec3 B_inf, const double *t,
+ *                            size_t n, fk_limit_row *rows);
+ *   fk_status fk_limit_loop_lift(fk_alpha_fn alpha, const void *ctx, int order,
+ *                                fk_mat3 F_inf, size_t n, int *closed,
+ *                                double *max_gap);
+ */
+#ifndef FRENETKIT_CHECKS_H
+#define FRENETKIT_CHECKS_H
+
+#include <stddef.h>
+
+#include "frenetkit/curve.h"
+#include "frenetkit/frames.h"
+#include "frenetkit/status.h"
+#include "frenetkit/types.h"
+
+/* A rotation curve counts as closed when its frame gap is below this:
+ * five orders above the ~1e-12 accuracy of the frames at the default
+ * order, and far below any gap a plot would show. */
+#define FK_CLOSED_FRAME_GAP 1e-7
+
+typedef struct fk_closure {
+  int frame_defined;  /* both end frames exist (neither end degenerate) */
+  double frame_gap;   /* |F(t1) - F(t0)|, Frobenius norm; 0 if undefined */
+  fk_vec3 point_gap;  /* alpha(t1) - alpha(t0) */
+  int rotation_closed; /* frame_gap <= FK_CLOSED_FRAME_GAP */
+  int lift_closed;    /* for closed rotation curves: q(t1) = +q(t0), i.e. the
+                         loop is null-homotopic in SO(3) (section 23.5);
+                         0 when it ends at -q(t0) or is not closed */
+} fk_closure;
+
+/* Closure of the sampled curve: for a periodic curve sampled over whole
+ * periods the frame gap is ~0 while the point gap is the translation
+ * (the helix: (0, 0, 2 pi c), section 23.7). */
+fk_closure fk_frames_closure(const fk_frames *f);
+
+/* 1 if the sign-continuous lift returns to its start (q_last . q_first > 0),
+ * 0 if it ends at the antipode. The two quaternions must be lifts of the
+ * same rotation (a closed rotation curve); then the dot product is +-1. */
+int fk_lift_closed(fk_quat q_first, fk_quat q_last);
+
+/* One row of the limits table (23.45): the frame at t by the same
+ * numerical differentiation as everywhere (step fk_diff_auto_step at t). */
+typedef struct fk_limit_row {
+  double t;
+  double dN, dB;          /* |N(t) - N_inf|, |B(t) - B_inf| */
+  double dN_error, dB_error; /* bounds from the jet's error bars */
+  double rate_N, rate_B;  /* -log(dN_i / dN_{i-1}) / log(|t_i| / |t_{i-1}|):
+                             the observed order of convergence (NaN for the
+                             first row of each sign) */
+  int degenerate;
+} fk_limit_row;
+
+/* rows[i] for t[i], i < n. Rows with the same sign of t as the previous one
+ * get a rate. Returns FK_EINVAL for a bad order, FK_ENONFINITE if alpha is
+ * not finite near some t. */
+fk_status fk_limit_table(fk_alpha_fn alpha, const void *ctx, int order,
+                         fk_vec3 N_inf, fk_vec3 B_inf, const double *t,
+                         size_t n, fk_limit_row *rows);
+
+/* The rotation curve t -> F(t), t in R, closed by adjoining F_inf at t = +-inf
+ * (section 23.7): sampled at t = tan(s), s in (-pi/2, pi/2) on n interior
+ * points, each end joined to F_inf. *closed = 1 if its sign-continuous lift
+ * closes (null-homotopic loop), 0 if it ends at -q. *max_gap is the largest
+ * angle (radians) between consecutive rotations, including the joins to
+ * F_inf: the lift is only meaningful when it is well below pi/2. */
+fk_status fk_limit_loop_lift(fk_alpha_fn alpha, const void *ctx, int order,
+                             fk_mat3 F_inf, size_t n, int *closed,
+                             double *max_gap);
+
+#endif

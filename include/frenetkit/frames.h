@@ -1,0 +1,86 @@
+/* frenetkit/frames.h -- a curve sampled into Frenet frames, quaternions and
+ * rotation vectors.
+ *
+ *   fk_status fk_frames_compute(fk_alpha_fn alpha, const void *ctx,
+ *                               double t0, double t1, size_t n, int order,
+ *                               fk_frames *out);
+ *   void fk_frames_free(fk_frames *f);
+ *
+ * Samples t_i = t0 + i (t1 - t0) / (n - 1), i = 0..n-1. At each:
+ *   alpha and its derivatives (diff.h, order `order`), the frame and its
+ *   curvature and torsion with error bars (frenet.h);
+ *   the speed and the arclength s(t_i), a quadrature of the speed: the
+ *   trapezoid rule with the end correction from the speed's derivative,
+ *   h/2 (v0 + v1) + h^2/12 (v0' - v1'), fourth order (error ~ h^4/720 v'''')
+ *   and not a sum of chord lengths;
+ *   q_i, the unit quaternion of F_i (fk_quat_from_mat3), made sign-continuous
+ *   along the curve: q_i . q_j >= 0 for consecutive regular samples j < i,
+ *   q_0 with a >= 0; this lift is what tells the two homotopy classes of a
+ *   closed rotation curve apart (section 23.5, Exercise 12);
+ *   the rotation vector x_i = log F_i in B3(pi) (Corollary 23.14).
+ * Degenerate samples (frenet.h) carry zeros in N, B, quaternion, rotation
+ * vector and torsion, and degenerate = 1; the lift skips them.
+ *
+ * Step: one step h for the whole curve, fk_diff_step of the median scale
+ * over 17 pilot points. When the sampling is uniform and h is at least four
+ * sample spacings, h is rounded to a whole number k of spacings (within
+ * 1/8 of the chosen step) and alpha is evaluated once per sample, on a grid
+ * extended by R k samples past each end (R = fk_diff_half_width): the
+ * stencils then consist of samples. Otherwise alpha is evaluated on each
+ * stencil. Where the pilot scales differ by more than a factor of 4 (a curve
+ * whose scale varies, e.g. the twisted cubic over a wide range) each sample
+ * gets its own step, fk_diff_auto_step. Either way the step does not depend
+ * on n. alpha is evaluated outside [t0, t1] by up to R h.
+ */
+#ifndef FRENETKIT_FRAMES_H
+#define FRENETKIT_FRAMES_H
+
+#include <stddef.h>
+
+#include "frenetkit/curve.h"
+#include "frenetkit/status.h"
+#include "frenetkit/types.h"
+
+/* A sample costs ~210 bytes of frames, and ~620 more as a 12-sided tube:
+ * 10^7 samples fit in 10 GB; more is refused rather than left to swap. */
+#define FK_FRAMES_MAX_SAMPLES 10000000u
+
+typedef enum fk_step_mode {
+  FK_STEP_GRID,      /* one h, stencils on the (extended) sample grid */
+  FK_STEP_DIRECT,    /* one h, alpha evaluated on each stencil */
+  FK_STEP_PER_SAMPLE /* fk_diff_auto_step at every sample */
+} fk_step_mode;
+
+typedef struct fk_frames {
+  size_t n;
+  int order;
+  fk_step_mode step_mode;
+  double step;        /* h; the median one for FK_STEP_PER_SAMPLE */
+  size_t grid_stride; /* k for FK_STEP_GRID, else 0 */
+  /* per sample (arrays of n) */
+  double *t;
+  fk_vec3 *point, *T, *N, *B;
+  double *curvature, *torsion, *curvature_error, *torsion_error;
+  double *speed, *arclength;
+  fk_quat *quaternion;
+  fk_vec3 *rotation_vector;
+  unsigned char *degenerate;
+  /* summary */
+  size_t degenerate_count;
+  double so3_residual_max; /* max over regular samples of fk_so3_residual */
+} fk_frames;
+
+/* Returns FK_OK, or: FK_EINVAL (n < 2, n > FK_FRAMES_MAX_SAMPLES, t0 >= t1,
+ * a bound not finite, order not 2/4/6/8), FK_ENOMEM, FK_ENONFINITE (alpha is
+ * NaN or infinite at some node: *bad_t, if not NULL, gets that t),
+ * FK_EDEGENERATE (no sample has a frame: the frames are still filled in, so
+ * the caller may report them). On failure other than FK_EDEGENERATE, out is
+ * left empty (all NULL) and needs no free. */
+fk_status fk_frames_compute(fk_alpha_fn alpha, const void *ctx, double t0,
+                            double t1, size_t n, int order, fk_frames *out,
+                            double *bad_t);
+
+/* Free the arrays; accepts a zeroed or already freed struct. */
+void fk_frames_free(fk_frames *f);
+
+#endif

@@ -1,0 +1,44 @@
+/* frenetkit/frames_vtp.h -- analysed frames written for ParaView.
+ *
+ *   fk_vtk_status fk_frames_write_curve(const fk_frames *f, const char *path,
+ *                                       fk_vtk_compression c, char *err, size_t errlen);
+ *   fk_vtk_status fk_frames_write_tube(const fk_frames *f, double radius, int sides,
+ *                                      const char *path, fk_vtk_compression c,
+ *                                      char *err, size_t errlen);
+ *
+ * The curve file is one polyline cell through the samples in order, with
+ * the point arrays (Float64 unless noted)
+ *   t, T, N, B, curvature, torsion, curvature_error, torsion_error, speed,
+ *   arclength, quaternion (4: a b c d, scalar first), rotation_vector,
+ *   degenerate (UInt8: 1 where the frame is undefined),
+ * N being the active Normals. The tube (tube.h) is triangle strips in
+ * single precision with outward Normals and the scalar arrays t, curvature,
+ * torsion, curvature_error, torsion_error, speed, arclength (Float32), the
+ * active Scalars being curvature. Both are written atomically by the
+ * adapter (vtk_writer.h). On failure err gets a one-line message naming
+ * path.
+ */
+#ifndef FRENETKIT_FRAMES_VTP_H
+#define FRENETKIT_FRAMES_VTP_H
+
+#include <stddef.h>
+
+#include "frenetkit/frames.h"
+#include "frenetkit/vtk_writer.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+fk_vtk_status fk_frames_write_curve(const fk_frames *f, const char *path,
+                                    fk_vtk_compression c, char *err,
+                                    size_t errlen);
+fk_vtk_status fk_frames_write_tube(const fk_frames *f, double radius,
+                                   int sides, const char *path,
+                                   fk_vtk_compression c, char *err,
+                                   size_t errlen);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,97 @@
+#include "args.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *command = "";
+
+void fk_cli_set_command(const char *name) { command = name; }
+
+void fk_cli_error(const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  fprintf(stderr, "frenetkit%s%s: ", *command ? " " : "", command);
+  vfprintf(stderr, fmt, ap);
+  fputc('\n', stderr);
+  va_end(ap);
+}
+
+int fk_parse_double(const char *opt, const char *s, double *out) {
+  char *end;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (end == s || *end != '\0') {
+    fk_cli_error("%s '%s' is not a number", opt, s);
+    return -1;
+  }
+  if (!isfinite(v) || errno == ERANGE) {
+    fk_cli_error("%s '%s' is not a finite number", opt, s);
+    return -1;
+  }
+  *out = v;
+  return 0;
+}
+
+int fk_parse_size(const char *opt, const char *s, size_t lo, size_t hi,
+                  size_t *out) {
+  char *end;
+  errno = 0;
+  if (*s == '-' || *s == '+' || *s == ' ' || *s == '\0') {
+    fk_cli_error("%s '%s' is not a whole number", opt, s);
+    return -1;
+  }
+  unsigned long long v = strtoull(s, &end, 10);
+  if (*end != '\0') {
+    fk_cli_error("%s '%s' is not a whole number", opt, s);
+    return -1;
+  }
+  if (errno == ERANGE || v < lo || v > hi) {
+    fk_cli_error("%s '%s' is outside [%zu, %zu]", opt, s, lo, hi);
+    return -1;
+  }
+  *out = (size_t)v;
+  return 0;
+}
+
+int fk_parse_range(const char *opt, const char *s, double *t0, double *t1) {
+  const char *colon = strchr(s, ':');
+  if (!colon) {
+    fk_cli_error("%s '%s' is not of the form T0:T1", opt, s);
+    return -1;
+  }
+  char first[128];
+  size_t len = (size_t)(colon - s);
+  if (len >= sizeof first) {
+    fk_cli_error("%s '%s' is too long", opt, s);
+    return -1;
+  }
+  memcpy(first, s, len);
+  first[len] = '\0';
+  double a, b;
+  if (fk_parse_double(opt, first, &a) || fk_parse_double(opt, colon + 1, &b))
+    return -1;
+  if (!(a < b)) {
+    fk_cli_error("%s '%s' is %s: T0 must be below T1", opt, s,
+                 a == b ? "empty" : "reversed");
+    return -1;
+  }
+  if (!isfinite(b - a)) {
+    fk_cli_error("%s '%s' is too wide to sample", opt, s);
+    return -1;
+  }
+  *t0 = a;
+  *t1 = b;
+  return 0;
+}
+
+const char *fk_option_value(int argc, char **argv, int *i) {
+  if (*i + 1 >= argc) {
+    fk_cli_error("option %s needs a value", argv[*i]);
+    return NULL;
+  }
+  return argv[++*i];
+}

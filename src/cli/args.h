@@ -1,0 +1,27 @@
+/* args.h -- strict parsing of command-line values. Each returns 0, or -1
+ * after printing "frenetkit CMD: OPTION 'VALUE' <what is wrong>" to stderr. */
+#ifndef FK_CLI_ARGS_H
+#define FK_CLI_ARGS_H
+
+#include <stddef.h>
+
+/* Exit statuses of every command (zstd's convention). */
+enum { FK_EXIT_OK = 0, FK_EXIT_FAILURE = 1, FK_EXIT_USAGE = 2 };
+
+/* The running command's name for messages, e.g. "analyze". */
+void fk_cli_set_command(const char *name);
+/* Print "frenetkit CMD: <message>\n" to stderr. */
+void fk_cli_error(const char *fmt, ...);
+
+/* A finite double: no trailing text, no NaN, no infinity, no overflow. */
+int fk_parse_double(const char *opt, const char *s, double *out);
+/* A whole number in [lo, hi]. */
+int fk_parse_size(const char *opt, const char *s, size_t lo, size_t hi,
+                  size_t *out);
+/* "T0:T1" with T0 < T1, both finite. */
+int fk_parse_range(const char *opt, const char *s, double *t0, double *t1);
+/* The value of an option that takes one: argv[*i + 1], advancing *i; NULL
+ * (and a message) when it is missing. */
+const char *fk_option_value(int argc, char **argv, int *i);
+
+#endif

@@ -1,0 +1,9 @@
+/* commands.h -- one function per `frenetkit` command; each returns its exit
+ * status (args.h). argv[0] is the command's name. */
+#ifndef FK_CLI_COMMANDS_H
+#define FK_CLI_COMMANDS_H
+
+int fk_cmd_list(int argc, char **argv);
+int fk_cmd_analyze(int argc, char **argv);
+
+#endif

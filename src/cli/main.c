@@ -1,0 +1,47 @@
+/* frenetkit: the command line. Help goes to stdout, errors to stderr;
+ * exit 0 success, 1 failure, 2 usage error. */
+#include <stdio.h>
+#include <string.h>
+
+#include "args.h"
+#include "commands.h"
+
+static const char usage[] =
+    "usage: frenetkit COMMAND [OPTIONS]\n"
+    "\n"
+    "Frenet frames, curvature and torsion with error bars, and rotation\n"
+    "curves in SO(3), written for ParaView.\n"
+    "\n"
+    "commands:\n"
+    "  list       the curve catalog, with parameters, defaults and ranges\n"
+    "  analyze    sample a curve into frames: CURVE.vtp, CURVE_tube.vtp, CURVE.json\n"
+    "\n"
+    "frenetkit COMMAND --help describes a command.\n"
+    "exit status: 0 success, 1 failure, 2 usage error.\n";
+
+static const struct { const char *name; int (*run)(int, char **); } commands[] = {
+    {"list", fk_cmd_list},
+    {"analyze", fk_cmd_analyze},
+};
+
+int main(int argc, char **argv) {
+  if (argc < 2) {
+    fputs(usage, stderr);
+    return FK_EXIT_USAGE;
+  }
+  if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
+    fputs(usage, stdout);
+    return FK_EXIT_OK;
+  }
+  if (!strcmp(argv[1], "--version")) {
+    puts("frenetkit " FK_VERSION);
+    return FK_EXIT_OK;
+  }
+  for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+    if (!strcmp(argv[1], commands[i].name)) {
+      fk_cli_set_command(commands[i].name);
+      return commands[i].run(argc - 1, argv + 1);
+    }
+  fk_cli_error("unknown command '%s' (try 'frenetkit --help')", argv[1]);
+  return FK_EXIT_USAGE;
+}

@@ -1,0 +1,135 @@
+#include "report.h"
+
+#include <errno.h>
+#include <math.h>
+#include <string.h>
+
+#include "args.h"
+
+typedef struct range { double min, max, max_error; } range;
+
+/* Min and max of v over the regular samples, and the largest error. */
+static range regular_range(const fk_frames *f, const double *v, const double *e) {
+  range r = {INFINITY, -INFINITY, 0.0};
+  for (size_t i = 0; i < f->n; i++) {
+    if (f->degenerate[i]) continue;
+    r.min = v[i] < r.min ? v[i] : r.min;
+    r.max = v[i] > r.max ? v[i] : r.max;
+    r.max_error = e[i] > r.max_error ? e[i] : r.max_error;
+  }
+  return r;
+}
+
+/* A JSON number: NaN and infinities (no frame anywhere) become null. */
+static void num(FILE *o, double v) {
+  if (isfinite(v)) fprintf(o, "%.17g", v);
+  else fputs("null", o);
+}
+
+static void vec(FILE *o, fk_vec3 v) {
+  fputc('[', o); num(o, v.x); fputs(", ", o); num(o, v.y); fputs(", ", o);
+  num(o, v.z); fputc(']', o);
+}
+
+static void range_obj(FILE *o, const char *key, range r) {
+  fprintf(o, "  \"%s\": {\"min\": ", key); num(o, r.min);
+  fputs(", \"max\": ", o); num(o, r.max);
+  fputs(", \"max_error\": ", o); num(o, r.max_error); fputs("},\n", o);
+}
+
+static const char *step_mode_name(fk_step_mode m) {
+  return m == FK_STEP_GRID ? "grid" : m == FK_STEP_DIRECT ? "direct" : "per_sample";
+}
+
+int fk_report_write_json(const fk_report *r, const char *path) {
+  FILE *o = fopen(path, "w");
+  if (!o) {
+    fk_cli_error("cannot create '%s': %s", path, strerror(errno));
+    return -1;
+  }
+  const fk_frames *f = r->frames;
+  fprintf(o, "{\n  \"curve\": \"%s\",\n  \"params\": {", r->curve->name);
+  for (int i = 0; i < r->curve->nparams; i++) {
+    fprintf(o, "%s\"%s\": ", i ? ", " : "", r->curve->params[i].name);
+    num(o, r->params[i]);
+  }
+  fputs("},\n  \"range\": [", o); num(o, r->t0); fputs(", ", o); num(o, r->t1);
+  fprintf(o, "],\n  \"samples\": %zu,\n  \"order\": %d,\n  \"step\": ", f->n, f->order);
+  num(o, f->step);
+  fprintf(o, ",\n  \"step_mode\": \"%s\",\n", step_mode_name(f->step_mode));
+  range_obj(o, "curvature", regular_range(f, f->curvature, f->curvature_error));
+  range_obj(o, "torsion", regular_range(f, f->torsion, f->torsion_error));
+  fputs("  \"so3_residual_max\": ", o); num(o, f->so3_residual_max);
+  fputs(",\n  \"closure\": {\"frame_gap\": ", o);
+  if (r->closure.frame_defined) num(o, r->closure.frame_gap); else fputs("null", o);
+  fputs(", \"point_gap\": ", o); vec(o, r->closure.point_gap);
+  fprintf(o, ", \"rotation_closed\": %s},\n", r->closure.rotation_closed ? "true" : "false");
+  fprintf(o, "  \"lift_closed\": %s,\n",
+          !r->closure.rotation_closed ? "null" : r->closure.lift_closed ? "true" : "false");
+  fprintf(o, "  \"degenerate_samples\": %zu", f->degenerate_count);
+  if (r->has_limits) {
+    const fk_mat3 *L = &r->curve->limit_frame;
+    fputs(",\n  \"limits\": {\n    \"N\": ", o);
+    vec(o, (fk_vec3){L->m[0][1], L->m[1][1], L->m[2][1]});
+    fputs(",\n    \"B\": ", o);
+    vec(o, (fk_vec3){L->m[0][2], L->m[1][2], L->m[2][2]});
+    fputs(",\n    \"table\": [\n", o);
+    for (int i = 0; i < FK_LIMIT_ROWS; i++) {
+      const fk_limit_row *w = &r->limits[i];
+      fputs("      {\"t\": ", o); num(o, w->t);
+      fputs(", \"dN\": ", o); num(o, w->dN);
+      fputs(", \"dB\": ", o); num(o, w->dB);
+      fputs(", \"dN_error\": ", o); num(o, w->dN_error);
+      fputs(", \"dB_error\": ", o); num(o, w->dB_error);
+      fputs(", \"rate_N\": ", o); num(o, w->rate_N);
+      fputs(", \"rate_B\": ", o); num(o, w->rate_B);
+      fprintf(o, "}%s\n", i + 1 < FK_LIMIT_ROWS ? "," : "");
+    }
+    fprintf(o, "    ],\n    \"closed_loop_lift_closed\": %s,\n    \"closed_loop_max_step\": ",
+            r->loop_lift_closed ? "true" : "false");
+    num(o, r->loop_max_gap);
+    fputs("\n  }", o);
+  }
+  fputs(",\n  \"files\": [", o);
+  for (int i = 0; i < r->nfiles; i++)
+    fprintf(o, "%s\"%s\"", i ? ", " : "", r->files[i]);
+  fputs("]\n}\n", o);
+  int bad = ferror(o);
+  if (fclose(o) != 0 || bad) {
+    fk_cli_error("cannot write '%s'", path);
+    return -1;
+  }
+  return 0;
+}
+
+void fk_report_print_summary(const fk_report *r, FILE *out) {
+  const fk_frames *f = r->frames;
+  range k = regular_range(f, f->curvature, f->curvature_error);
+  range t = regular_range(f, f->torsion, f->torsion_error);
+  fprintf(out, "%s on [%.17g, %.17g]: %zu samples, order %d, step %.3g (%s)\n",
+          r->curve->name, r->t0, r->t1, f->n, f->order, f->step,
+          step_mode_name(f->step_mode));
+  fprintf(out, "  curvature  %.12g .. %.12g  (error <= %.2g)\n", k.min, k.max, k.max_error);
+  fprintf(out, "  torsion    %.12g .. %.12g  (error <= %.2g)\n", t.min, t.max, t.max_error);
+  fprintf(out, "  SO(3) residual max %.2g\n", f->so3_residual_max);
+  if (r->closure.frame_defined)
+    fprintf(out, "  closure    frame gap %.3g, point gap (%.6g, %.6g, %.6g)\n",
+            r->closure.frame_gap, r->closure.point_gap.x, r->closure.point_gap.y,
+            r->closure.point_gap.z);
+  if (r->closure.rotation_closed)
+    fprintf(out, "  lift       %s\n", r->closure.lift_closed
+                ? "closes: the rotation curve is null-homotopic"
+                : "ends at -q: the rotation curve is not null-homotopic");
+  fprintf(out, "  degenerate samples %zu\n", f->degenerate_count);
+  if (r->has_limits) {
+    fputs("  limits (23.45):      t        |N - N_inf|   rate   |B - B_inf|   rate\n", out);
+    for (int i = 0; i < FK_LIMIT_ROWS; i++) {
+      const fk_limit_row *w = &r->limits[i];
+      fprintf(out, "    %22.0f  %11.4e  %5.2f  %11.4e  %5.2f\n", w->t, w->dN,
+              w->rate_N, w->dB, w->rate_B);
+    }
+    fprintf(out, "  closed with the limit frame: lift %s\n",
+            r->loop_lift_closed ? "closes" : "ends at -q");
+  }
+  for (int i = 0; i < r->nfiles; i++) fprintf(out, "  wrote %s\n", r->files[i]);
+}

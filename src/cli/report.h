@@ -1,0 +1,31 @@
+/* report.h -- what `analyze` found, as DIR/NAME.json and as a summary. */
+#ifndef FK_CLI_REPORT_H
+#define FK_CLI_REPORT_H
+
+#include <stdio.h>
+
+#include "frenetkit/checks.h"
+#include "frenetkit/curve.h"
+#include "frenetkit/frames.h"
+
+#define FK_LIMIT_ROWS 12 /* t = -10^1..-10^6, 10^1..10^6 */
+
+typedef struct fk_report {
+  const fk_curve *curve;
+  const double *params;
+  double t0, t1;
+  const fk_frames *frames;
+  fk_closure closure;
+  int has_limits;
+  fk_limit_row limits[FK_LIMIT_ROWS];
+  int loop_lift_closed; /* the closed curve with the limit frame adjoined */
+  double loop_max_gap;
+  int nfiles;
+  const char *files[8];
+} fk_report;
+
+/* Returns 0, or -1 with a message naming path. */
+int fk_report_write_json(const fk_report *r, const char *path);
+void fk_report_print_summary(const fk_report *r, FILE *out);
+
+#endif

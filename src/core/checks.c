@@ -1,0 +1,102 @@
+#include "frenetkit/checks.h"
+
+#include <math.h>
+
+#include "frenetkit/diff.h"
+#include "frenetkit/frenet.h"
+#include "frenetkit/mat3.h"
+#include "frenetkit/quat.h"
+#include "frenetkit/vec3.h"
+
+fk_closure fk_frames_closure(const fk_frames *f) {
+  fk_closure c = {0};
+  const size_t a = 0, b = f->n - 1;
+  c.point_gap = fk_vec3_sub(f->point[b], f->point[a]);
+  if (f->degenerate[a] || f->degenerate[b]) return c;
+  c.frame_defined = 1;
+  fk_mat3 Fa = fk_mat3_from_cols(f->T[a], f->N[a], f->B[a]);
+  fk_mat3 Fb = fk_mat3_from_cols(f->T[b], f->N[b], f->B[b]);
+  c.frame_gap = fk_mat3_norm(fk_mat3_sub(Fb, Fa));
+  c.rotation_closed = c.frame_gap <= FK_CLOSED_FRAME_GAP;
+  c.lift_closed =
+      c.rotation_closed && fk_lift_closed(f->quaternion[a], f->quaternion[b]);
+  return c;
+}
+
+int fk_lift_closed(fk_quat q_first, fk_quat q_last) {
+  return fk_quat_dot(q_first, q_last) > 0.0;
+}
+
+/* The frame at t, by the toolkit's differentiation with its own step. */
+static fk_status frame_at(const fk_diff *d, fk_alpha_fn alpha, const void *ctx,
+                          double t, fk_frenet *fr, fk_jet *jet) {
+  double h = fk_diff_auto_step(d, alpha, ctx, t);
+  if (isnan(h) || fk_diff_at(d, alpha, ctx, t, h, jet) != 0) return FK_ENONFINITE;
+  fk_frenet_from_jet(jet, fr);
+  return FK_OK;
+}
+
+fk_status fk_limit_table(fk_alpha_fn alpha, const void *ctx, int order,
+                         fk_vec3 N_inf, fk_vec3 B_inf, const double *t,
+                         size_t n, fk_limit_row *rows) {
+  fk_diff d;
+  if (fk_diff_init(&d, order) != 0) return FK_EINVAL;
+  for (size_t i = 0; i < n; i++) {
+    fk_frenet fr;
+    fk_jet jet;
+    fk_status st = frame_at(&d, alpha, ctx, t[i], &fr, &jet);
+    if (st != FK_OK) return st;
+    fk_limit_row r = {.t = t[i], .rate_N = NAN, .rate_B = NAN,
+                      .degenerate = fr.degenerate};
+    if (!fr.degenerate) {
+      r.dN = fk_vec3_dist(fr.N, N_inf);
+      r.dB = fk_vec3_dist(fr.B, B_inf);
+      r.dN_error = fr.N_error;
+      r.dB_error = fr.B_error;
+    }
+    if (i > 0 && (t[i] > 0) == (t[i - 1] > 0) && !fr.degenerate &&
+        !rows[i - 1].degenerate) {
+      double lt = log(fabs(t[i]) / fabs(t[i - 1]));
+      r.rate_N = -log(r.dN / rows[i - 1].dN) / lt;
+      r.rate_B = -log(r.dB / rows[i - 1].dB) / lt;
+    }
+    rows[i] = r;
+  }
+  return FK_OK;
+}
+
+/* Angle of the rotation taking q1 to q2 (both unit): 2 acos|q1 . q2|, in
+ * the stable atan2 form. */
+static double rotation_angle(fk_quat q1, fk_quat q2) {
+  fk_quat r = fk_quat_mul(fk_quat_conj(q1), q2);
+  return 2.0 * atan2(fk_vec3_norm(fk_quat_im(r)), fabs(r.a));
+}
+
+fk_status fk_limit_loop_lift(fk_alpha_fn alpha, const void *ctx, int order,
+                             fk_mat3 F_inf, size_t n, int *closed,
+                             double *max_gap) {
+  fk_diff d;
+  if (fk_diff_init(&d, order) != 0 || n < 2) return FK_EINVAL;
+  const fk_quat q_inf = fk_quat_from_mat3(F_inf);
+  fk_quat q = q_inf;
+  double gap = 0.0;
+  for (size_t i = 0; i <= n; i++) {
+    fk_quat next = q_inf; /* i == n: the join back to F_inf at +infinity */
+    if (i < n) {
+      double s = -0.5 * FK_PI + FK_PI * ((double)i + 0.5) / (double)n;
+      fk_frenet fr;
+      fk_jet jet;
+      fk_status st = frame_at(&d, alpha, ctx, tan(s), &fr, &jet);
+      if (st != FK_OK) return st;
+      if (fr.degenerate) return FK_EDEGENERATE;
+      next = fk_quat_from_mat3(fk_frenet_matrix(&fr));
+    }
+    if (fk_quat_dot(next, q) < 0.0) next = fk_quat_neg(next);
+    double a = rotation_angle(q, next);
+    gap = a > gap ? a : gap;
+    q = next;
+  }
+  *closed = fk_lift_closed(q_inf, q);
+  *max_gap = gap;
+  return FK_OK;
+}

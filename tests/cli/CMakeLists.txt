@@ -1,0 +1,1 @@
+# cli tests (filled in by its owner)

@@ -1,0 +1,33 @@
+# cmake -DPREFIX=... -DLIBDIR=... -DCC=... -DSRC=... -DOUT=... [-DEXTRA="flags"] -P pkgconfig.cmake
+# The plain-Makefile user: cc main.c $(pkg-config --cflags --libs frenetkit).
+find_program(PKG_CONFIG pkg-config REQUIRED)
+set(ENV{PKG_CONFIG_PATH} "${PREFIX}/${LIBDIR}/pkgconfig")
+execute_process(COMMAND "${PKG_CONFIG}" --cflags --libs frenetkit
+  OUTPUT_VARIABLE flags OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "pkg-config --cflags --libs frenetkit failed (${rc})")
+endif()
+message(STATUS "pkg-config: ${flags}")
+# The flags must point into PREFIX, not at some other installed copy.
+get_filename_component(real_prefix "${PREFIX}" REALPATH)
+foreach(opt -I -L)
+  string(REGEX MATCH "${opt}[^ ]+" path "${flags}")
+  string(SUBSTRING "${path}" 2 -1 path)
+  get_filename_component(path "${path}" REALPATH)
+  string(FIND "${path}" "${real_prefix}/" at)
+  if(NOT at EQUAL 0)
+    message(FATAL_ERROR "pkg-config ${opt} path '${path}' is not under ${real_prefix}")
+  endif()
+endforeach()
+separate_arguments(flags UNIX_COMMAND "${flags}")
+separate_arguments(extra UNIX_COMMAND "${EXTRA}")
+execute_process(COMMAND "${CC}" -std=c11 ${extra} "${SRC}" ${flags} -o "${OUT}" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "compiling ${SRC} with pkg-config flags failed (${rc})")
+endif()
+# For a shared build the program finds libfrenetkit.so through this.
+set(ENV{LD_LIBRARY_PATH} "${PREFIX}/${LIBDIR}")
+execute_process(COMMAND "${OUT}" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${OUT} exited with ${rc}")
+endif()

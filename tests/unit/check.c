@@ -1,0 +1,45 @@
+#include "check.h"
+#include <math.h>
+#include <stdio.h>
+
+static int failures;
+static uint64_t rng_state;
+
+int fk_check_failures(void) {
+  if (failures) fprintf(stderr, "%d check(s) failed\n", failures);
+  return failures;
+}
+
+void fk_check_fail(const char *file, int line, const char *what) {
+  fprintf(stderr, "%s:%d: FAIL %s\n", file, line, what);
+  failures++;
+}
+
+void fk_check_near(const char *file, int line, const char *expr, double got,
+                   double want, double tol) {
+  if (fabs(got - want) <= tol) return; /* false for NaN */
+  fprintf(stderr, "%s:%d: FAIL %s = %.17g, want %.17g (|diff| %.3g > tol %.3g)\n",
+          file, line, expr, got, want, fabs(got - want), tol);
+  failures++;
+}
+
+void fk_check_rel(const char *file, int line, const char *expr, double got,
+                  double want, double rel) {
+  fk_check_near(file, line, expr, got, want, rel * fabs(want));
+}
+
+void fk_rng_seed(uint64_t seed) {
+  rng_state = seed;
+  printf("random seed %llu\n", (unsigned long long)seed);
+}
+
+static uint64_t splitmix64(void) {
+  uint64_t z = (rng_state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+double fk_rng_uniform(double lo, double hi) {
+  return lo + (hi - lo) * (double)(splitmix64() >> 11) * 0x1.0p-53;
+}
