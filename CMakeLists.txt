@@ -56,6 +56,7 @@ if(FK_WITH_VTK)
   enable_language(CXX)
   add_subdirectory(src/vtk)
   add_subdirectory(src/cli)
+  add_subdirectory(bench)
 endif()
 
 # ---- install and export ------------------------------------------------------

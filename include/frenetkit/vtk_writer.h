@@ -74,8 +74,9 @@
  * FK_VTK_OK after a success). Messages name the file and what failed. No C++
  * exception ever leaves this interface: std::bad_alloc becomes FK_VTK_ENOMEM,
  * anything else FK_VTK_EINTERNAL. A failed call leaves the poly as it was
- * before the call, except that a failed re-allocation of a slot may have
- * released the old slot (the message says so). A NULL handle is accepted
+ * before the call (a failed re-allocation keeps the old slot and its
+ * pointer valid). Large buffers come from malloc, not from VTK's allocator,
+ * which aborts on failure in some VTK builds. A NULL handle is accepted
  * everywhere and reported as FK_VTK_EINVAL (or ignored, by fk_vtk_poly_free).
  * VTK's own error and warning text for our objects is captured into the
  * message instead of being printed to stderr.

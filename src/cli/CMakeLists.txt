@@ -1,6 +1,5 @@
 # The frenetkit command line: build/frenetkit.
-add_executable(frenetkit_cli main.c args.c outset.c report.c cmd_list.c cmd_analyze.c
-  ${PROJECT_SOURCE_DIR}/src/vtk/frames_vtp.c)
+add_executable(frenetkit_cli main.c args.c outset.c report.c cmd_list.c cmd_analyze.c)
 set_target_properties(frenetkit_cli PROPERTIES
   OUTPUT_NAME frenetkit
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -67,8 +67,8 @@ static int parse_param(options *o, const char *s) {
 }
 
 static int parse_options(int argc, char **argv, options *o) {
-  if (argc < 2) {
-    fk_cli_error("no curve given (try 'frenetkit analyze --help')");
+  if (argc < 2 || argv[1][0] == '-') {
+    fk_cli_error("no curve given: the first argument names it (try 'frenetkit analyze --help')");
     return -1;
   }
   o->curve = fk_catalog_find(argv[1]);
@@ -229,9 +229,8 @@ int fk_cmd_analyze(int argc, char **argv) {
     fk_cli_error("%s", err);
     goto done;
   }
-  if (fk_report_write_json(&r, json_tmp)) goto done;
+  if (fk_report_write_json(&r, json_tmp) || fk_outset_commit(&out)) goto done;
   fk_report_print_summary(&r, stdout);
-  if (fk_outset_commit(&out)) goto done;
   rc = FK_EXIT_OK;
 done:
   fk_outset_abort(&out);

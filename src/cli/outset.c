@@ -58,6 +58,16 @@ const char *fk_outset_add(fk_outset *o, const char *dir, const char *file) {
 }
 
 int fk_outset_commit(fk_outset *o) {
+  /* rename() cannot replace a folder with a file: find that before the
+   * first rename, so a failure leaves none of the set behind. */
+  for (int i = 0; i < o->n; i++) {
+    struct stat st;
+    if (stat(o->final_path[i], &st) == 0 && S_ISDIR(st.st_mode)) {
+      fk_cli_error("cannot replace '%s': it is a folder", o->final_path[i]);
+      fk_outset_abort(o);
+      return -1;
+    }
+  }
   for (int i = 0; i < o->n; i++)
     if (rename(o->temp_path[i], o->final_path[i]) != 0) {
       fk_cli_error("cannot rename to '%s': %s", o->final_path[i], strerror(errno));

@@ -35,7 +35,8 @@ if(NOT VTK_FOUND)
 endif()
 message(STATUS "frenetkit: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
-add_library(frenetkit_vtk vtk_writer.cxx)
+# frames_vtp.c: fk_frames -> .vtp, plain C on top of the adapter.
+add_library(frenetkit_vtk vtk_writer.cxx frames_vtp.c)
 add_library(frenetkit::frenetkit_vtk ALIAS frenetkit_vtk)
 set_target_properties(frenetkit_vtk PROPERTIES
   CXX_STANDARD 17
@@ -50,6 +51,7 @@ if(FK_WERROR)
   list(APPEND _fk_cxx_warnings -Werror)
 endif()
 target_compile_options(frenetkit_vtk PRIVATE ${_fk_cxx_warnings})
+target_link_libraries(frenetkit_vtk PUBLIC frenetkit)
 target_link_libraries(frenetkit_vtk PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML VTK::FiltersCore)
 # VTK's object factories (vtkObjectFactory overrides) are registered by

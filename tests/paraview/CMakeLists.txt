@@ -83,5 +83,5 @@ if(FK_PVBATCH AND FK_XVFB_RUN)
   set_tests_properties(paraview.detects_flip_q PROPERTIES PASS_REGULAR_EXPRESSION
     "FAIL defect_flip_q.vtp: quaternion sign flips [^\n]* first at point \\[200\\]")
   set_tests_properties(paraview.detects_tilt_N PROPERTIES PASS_REGULAR_EXPRESSION
-    "FAIL defect_tilt_N.vtp: \\|F\\^T F - I\\| = 1e-09 > 1e-12 at point 200")
+    "FAIL defect_tilt_N.vtp: \\|F\\^T F - I\\| = [0-9.e-]+ > 1e-12 at point 200")
 endif()

@@ -1,0 +1,5 @@
+# make bench: build/frenetkit_bench (a report, never a test).
+add_executable(frenetkit_bench frenetkit_bench.c)
+set_target_properties(frenetkit_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_options(frenetkit_bench PRIVATE ${FK_WARNINGS})
+target_link_libraries(frenetkit_bench PRIVATE frenetkit frenetkit_vtk)

@@ -1,0 +1,132 @@
+/* make bench: the helix at 10^6 samples, every number measured in this run.
+ *   (1) alpha alone, once per sample: the floor to compare against
+ *   (2) differentiation + frames + quaternions + rotation vectors
+ *   (3) the whole analyze run: (2) + tube + writing .vtp and .json
+ *   (4) the peer: VTK alone (vtkTubeFilter, default normals; default zlib)
+ *   (5) peak memory of `frenetkit analyze` per sample (a child process)
+ * Medians of repeated runs; the machine is shared and noisy. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "frenetkit/curve.h"
+#include "frenetkit/frames.h"
+#include "frenetkit/frames_vtp.h"
+#include "frenetkit/vtk_writer.h"
+
+#define N 1000000
+#define SIDES 12
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmp(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+static double median(double *v, int n) {
+  qsort(v, (size_t)n, sizeof *v, cmp);
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+static volatile double sink;
+
+int main(int argc, char **argv) {
+  const char *cli = argc > 1 ? argv[1] : "build/frenetkit";
+  char dir[] = "/tmp/frenetkit-bench-XXXXXX";
+  if (!mkdtemp(dir)) return 1;
+  const fk_curve *c = fk_catalog_find("helix");
+  double p[3];
+  fk_curve_default_params(c, p);
+  const double t0 = c->t0, t1 = c->t1;
+  enum { REPS = 5, SLOW_REPS = 3 };
+  double bare[REPS], frames[REPS], whole[SLOW_REPS], peer[SLOW_REPS];
+
+  for (int r = 0; r < REPS; r++) {
+    double s = now(), acc = 0;
+    for (long i = 0; i < N; i++) {
+      fk_vec3 v = c->alpha(t0 + (t1 - t0) * (double)i / (N - 1), p);
+      acc += v.x + v.y + v.z;
+    }
+    bare[r] = now() - s;
+    sink = acc;
+  }
+  fk_frames f;
+  for (int r = 0; r < REPS; r++) {
+    double s = now();
+    if (fk_frames_compute(c->alpha, p, t0, t1, N, 8, &f, NULL) != FK_OK) return 1;
+    frames[r] = now() - s;
+    if (r + 1 < REPS) fk_frames_free(&f);
+  }
+  char curve_path[256], tube_path[256], err[512];
+  snprintf(curve_path, sizeof curve_path, "%s/helix.vtp", dir);
+  snprintf(tube_path, sizeof tube_path, "%s/helix_tube.vtp", dir);
+  for (int r = 0; r < SLOW_REPS; r++) {
+    fk_frames g;
+    double s = now();
+    if (fk_frames_compute(c->alpha, p, t0, t1, N, 8, &g, NULL) != FK_OK ||
+        fk_frames_write_curve(&g, curve_path, FK_VTK_LZ4, err, sizeof err) ||
+        fk_frames_write_tube(&g, 0.1, SIDES, tube_path, FK_VTK_LZ4, err, sizeof err)) {
+      fprintf(stderr, "bench: %s\n", err);
+      return 1;
+    }
+    whole[r] = now() - s;
+    fk_frames_free(&g);
+  }
+  char peer_tube[256], peer_line[256];
+  snprintf(peer_tube, sizeof peer_tube, "%s/peer_tube.vtp", dir);
+  snprintf(peer_line, sizeof peer_line, "%s/peer.vtp", dir);
+  for (int r = 0; r < SLOW_REPS; r++) {
+    double s = now();
+    /* The peer starts from the same points; making them is not charged. */
+    if (fk_vtk_peer_tube_and_write(&f.point[0].x, N, 0.1, SIDES, peer_tube, peer_line,
+                                   err, sizeof err)) {
+      fprintf(stderr, "bench: peer: %s\n", err);
+      return 1;
+    }
+    peer[r] = now() - s;
+  }
+  fk_frames_free(&f);
+
+  /* (5): a child runs the CLI; its peak resident set from wait4. */
+  long maxrss_kb = -1;
+  pid_t pid = fork();
+  if (pid == 0) {
+    if (!freopen("/dev/null", "w", stdout)) _exit(126);
+    execl(cli, cli, "analyze", "helix", "-n", "1000000", "-o", dir, (char *)NULL);
+    _exit(127);
+  }
+  int status;
+  struct rusage ru;
+  /* The only child: RUSAGE_CHILDREN's peak is the CLI's. */
+  if (pid > 0 && waitpid(pid, &status, 0) == pid && WIFEXITED(status) &&
+      WEXITSTATUS(status) == 0 && getrusage(RUSAGE_CHILDREN, &ru) == 0)
+    maxrss_kb = ru.ru_maxrss;
+
+  double b = median(bare, REPS), fr = median(frames, REPS);
+  double w = median(whole, SLOW_REPS), pe = median(peer, SLOW_REPS);
+  printf("helix, %d samples, order 8, tube of %d sides (medians of %d / %d runs)\n",
+         N, SIDES, REPS, SLOW_REPS);
+  printf("(1) alpha once per sample          %8.1f ns/sample\n", 1e9 * b / N);
+  printf("(2) frames, quaternions, log       %8.1f ns/sample  = %.1f x (1)\n",
+         1e9 * fr / N, fr / b);
+  printf("(3) whole analyze (tube, writing)  %8.3f s\n", w);
+  printf("(4) VTK alone (vtkTubeFilter, zlib)%8.3f s  = %.1f x (3)\n", pe, pe / w);
+  if (maxrss_kb > 0)
+    printf("(5) peak memory of analyze         %8.0f bytes/sample (%ld MB)\n",
+           1024.0 * (double)maxrss_kb / N, maxrss_kb / 1024);
+  else
+    printf("(5) peak memory: could not run %s\n", cli);
+  char cmd[300];
+  snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+  return system(cmd) == 0 ? 0 : 1;
+}
