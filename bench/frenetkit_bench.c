@@ -71,16 +71,19 @@ int main(int argc, char **argv) {
   snprintf(curve_path, sizeof curve_path, "%s/helix.vtp", dir);
   snprintf(tube_path, sizeof tube_path, "%s/helix_tube.vtp", dir);
   for (int r = 0; r < SLOW_REPS; r++) {
+    /* As analyze does it: frames straight into the file's buffers. */
     fk_frames g;
+    fk_vtk_poly *poly;
     double s = now();
-    if (fk_frames_compute(c->alpha, p, t0, t1, N, 8, &g, NULL) != FK_OK ||
-        fk_frames_write_curve(&g, curve_path, FK_VTK_LZ4, err, sizeof err) ||
+    if (fk_frames_curve_poly(N, &poly, &g, err, sizeof err) ||
+        fk_frames_compute_into(c->alpha, p, t0, t1, 8, &g, NULL) != FK_OK ||
+        fk_vtk_poly_write(poly, curve_path, FK_VTK_LZ4, 0) ||
         fk_frames_write_tube(&g, 0.1, SIDES, tube_path, FK_VTK_LZ4, err, sizeof err)) {
       fprintf(stderr, "bench: %s\n", err);
       return 1;
     }
     whole[r] = now() - s;
-    fk_frames_free(&g);
+    fk_vtk_poly_free(poly);
   }
   char peer_tube[256], peer_line[256];
   snprintf(peer_tube, sizeof peer_tube, "%s/peer_tube.vtp", dir);

@@ -4,6 +4,9 @@
  *   fk_status fk_frames_compute(fk_alpha_fn alpha, const void *ctx,
  *                               double t0, double t1, size_t n, int order,
  *                               fk_frames *out);
+ *   fk_status fk_frames_compute_into(fk_alpha_fn alpha, const void *ctx,
+ *                                    double t0, double t1, int order,
+ *                                    fk_frames *out, double *bad_t);
  *   void fk_frames_free(fk_frames *f);
  *
  * Samples t_i = t0 + i (t1 - t0) / (n - 1), i = 0..n-1. At each:
@@ -22,10 +25,10 @@
  * vector and torsion, and degenerate = 1; the lift skips them.
  *
  * Step: one step h for the whole curve, fk_diff_step of the median scale
- * over 17 pilot points. When the sampling is uniform and h is at least four
- * sample spacings, h is rounded to a whole number k of spacings (within
- * 1/8 of the chosen step) and alpha is evaluated once per sample, on a grid
- * extended by R k samples past each end (R = fk_diff_half_width): the
+ * over 17 pilot points. When h is at least four sample spacings, it is
+ * rounded to a whole number k of spacings (within 1/8 of the chosen step)
+ * and alpha is evaluated once per sample, on the samples extended by R k
+ * past each end (R = fk_diff_half_width), kept in a ring of 2 R k + 1: the
  * stencils then consist of samples. Otherwise alpha is evaluated on each
  * stencil. Where the pilot scales differ by more than a factor of 4 (a curve
  * whose scale varies, e.g. the twisted cubic over a wide range) each sample
@@ -80,7 +83,18 @@ fk_status fk_frames_compute(fk_alpha_fn alpha, const void *ctx, double t0,
                             double t1, size_t n, int order, fk_frames *out,
                             double *bad_t);
 
-/* Free the arrays; accepts a zeroed or already freed struct. */
+/* The same into arrays the caller owns: out->n and every array of out
+ * (n elements each) must be set; the summary fields are filled in. This
+ * lets the arrays be the output file's own buffers (frames_vtp.h), so
+ * nothing is copied. Same returns; on failure the arrays' contents are
+ * undefined. */
+fk_status fk_frames_compute_into(fk_alpha_fn alpha, const void *ctx, double t0,
+                                 double t1, int order, fk_frames *out,
+                                 double *bad_t);
+
+/* Free the arrays of frames made by fk_frames_compute (not those of
+ * fk_frames_compute_into, which belong to the caller); accepts a zeroed or
+ * already freed struct. */
 void fk_frames_free(fk_frames *f);
 
 #endif

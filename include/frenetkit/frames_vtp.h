@@ -1,5 +1,7 @@
 /* frenetkit/frames_vtp.h -- analysed frames written for ParaView.
  *
+ *   fk_vtk_status fk_frames_curve_poly(size_t n, fk_vtk_poly **poly, fk_frames *view,
+ *                                      char *err, size_t errlen);
  *   fk_vtk_status fk_frames_write_curve(const fk_frames *f, const char *path,
  *                                       fk_vtk_compression c, char *err, size_t errlen);
  *   fk_vtk_status fk_frames_write_tube(const fk_frames *f, double radius, int sides,
@@ -16,7 +18,7 @@
  * torsion, curvature_error, torsion_error, speed, arclength (Float32), the
  * active Scalars being curvature. Both are written atomically by the
  * adapter (vtk_writer.h). On failure err gets a one-line message naming
- * path.
+ * the file (or the polydata being built).
  */
 #ifndef FRENETKIT_FRAMES_VTP_H
 #define FRENETKIT_FRAMES_VTP_H
@@ -30,9 +32,21 @@
 extern "C" {
 #endif
 
+/* The curve's polydata for n samples, with every array allocated and view's
+ * arrays pointing into them: fk_frames_compute_into(..., view, ...) then
+ * fills the file's own buffers, and fk_vtk_poly_write(*poly, ...) writes
+ * them with no copy. The polyline cell and the Normals are set. The view
+ * belongs to *poly: free the poly (fk_vtk_poly_free), never the view. */
+fk_vtk_status fk_frames_curve_poly(size_t n, fk_vtk_poly **poly, fk_frames *view,
+                                   char *err, size_t errlen);
+
+/* Frames computed elsewhere (fk_frames_compute), copied into the curve's
+ * polydata and written to path. */
 fk_vtk_status fk_frames_write_curve(const fk_frames *f, const char *path,
                                     fk_vtk_compression c, char *err,
                                     size_t errlen);
+
+/* The tube swept by f's frames, written to path. */
 fk_vtk_status fk_frames_write_tube(const fk_frames *f, double radius,
                                    int sides, const char *path,
                                    fk_vtk_compression c, char *err,

@@ -187,30 +187,36 @@ int fk_cmd_analyze(int argc, char **argv) {
   options o = {0};
   if (parse_options(argc, argv, &o)) return FK_EXIT_USAGE;
 
+  /* The frames are computed straight into the curve file's buffers. */
   fk_frames f;
+  fk_vtk_poly *curve_poly;
+  char err[FK_PATH_MAX + 256];
+  if (fk_frames_curve_poly(o.n, &curve_poly, &f, err, sizeof err) != FK_VTK_OK) {
+    fk_cli_error("%s", err);
+    return FK_EXIT_FAILURE;
+  }
   double bad_t = 0;
-  fk_status st = fk_frames_compute(o.curve->alpha, o.params, o.t0, o.t1, o.n,
-                                   o.order, &f, &bad_t);
+  fk_status st = fk_frames_compute_into(o.curve->alpha, o.params, o.t0, o.t1,
+                                        o.order, &f, &bad_t);
+  int rc = FK_EXIT_FAILURE;
+  fk_outset out = {0};
   if (st == FK_ENONFINITE) {
     fk_cli_error("%s is not finite at t = %.17g", o.curve->name, bad_t);
-    return FK_EXIT_FAILURE;
+    goto done;
   }
   if (st == FK_EDEGENERATE) {
     fk_cli_error("%s has no Frenet frame: its curvature is zero (within the error "
                  "bar) at all %zu samples; nothing written", o.curve->name, o.n);
-    fk_frames_free(&f);
-    return FK_EXIT_FAILURE;
+    goto done;
   }
   if (st != FK_OK) {
     fk_cli_error("%s: %s", o.curve->name, fk_status_str(st));
-    return FK_EXIT_FAILURE;
+    goto done;
   }
 
   fk_report r = {.curve = o.curve, .params = o.params, .t0 = o.t0, .t1 = o.t1,
                  .frames = &f, .closure = fk_frames_closure(&f)};
-  int rc = FK_EXIT_FAILURE;
-  fk_outset out = {0};
-  char name[3][FK_PATH_MAX], err[FK_PATH_MAX + 256];
+  char name[3][FK_PATH_MAX];
   snprintf(name[0], sizeof name[0], "%s.vtp", o.name);
   snprintf(name[1], sizeof name[1], "%s_tube.vtp", o.name);
   snprintf(name[2], sizeof name[2], "%s.json", o.name);
@@ -223,8 +229,11 @@ int fk_cmd_analyze(int argc, char **argv) {
     goto done;
   for (int i = 0; i < 3; i++) r.files[r.nfiles++] = out.final_path[i];
   double radius = o.radius > 0 ? o.radius : default_radius(&f);
-  if (fk_frames_write_curve(&f, curve_tmp, o.compression, err, sizeof err) ||
-      fk_frames_write_tube(&f, radius, (int)o.sides, tube_tmp, o.compression,
+  if (fk_vtk_poly_write(curve_poly, curve_tmp, o.compression, 0) != FK_VTK_OK) {
+    fk_cli_error("%s", fk_vtk_poly_error(curve_poly));
+    goto done;
+  }
+  if (fk_frames_write_tube(&f, radius, (int)o.sides, tube_tmp, o.compression,
                            err, sizeof err)) {
     fk_cli_error("%s", err);
     goto done;
@@ -234,6 +243,6 @@ int fk_cmd_analyze(int argc, char **argv) {
   rc = FK_EXIT_OK;
 done:
   fk_outset_abort(&out);
-  fk_frames_free(&f);
+  fk_vtk_poly_free(curve_poly); /* and with it the frames */
   return rc;
 }

@@ -24,7 +24,8 @@ static const double step_constant[4] = {1.0e-3, 1.0e-2, 3.2e-2, 5.6e-2};
 
 static fk_vec3 vabs(fk_vec3 v) { return (fk_vec3){fabs(v.x), fabs(v.y), fabs(v.z)}; }
 static fk_vec3 vmax(fk_vec3 a, fk_vec3 b) {
-  return (fk_vec3){fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z)};
+  /* not fmax(): a libm call in the hot loop; NaN cannot reach here */
+  return (fk_vec3){a.x > b.x ? a.x : b.x, a.y > b.y ? a.y : b.y, a.z > b.z ? a.z : b.z};
 }
 
 static int half_width_of(int deriv, int order) {
@@ -56,31 +57,35 @@ int fk_diff_half_width(const fk_diff *d) { return d->half_width; }
 void fk_diff_apply(const fk_diff *d, const fk_vec3 *centre, long stride,
                    double t, double h, fk_jet *out) {
   const int R = d->half_width;
-  /* Symmetric and antisymmetric pairs: odd derivatives need only the
-   * differences, even ones the sums, which halves the multiplications. */
-  fk_vec3 sum[FK_DIFF_MAX_HALF_WIDTH + 1], dif[FK_DIFF_MAX_HALF_WIDTH + 1];
+  /* One pass over the symmetric pairs: odd derivatives need only the
+   * differences f(t + jh) - f(t - jh), even ones the sums, which halves
+   * the multiplications; all six (derivative, order) results at once. */
   const fk_vec3 f0 = centre[0];
-  fk_vec3 fmax = vabs(f0);
-  for (int j = 1; j <= R; j++) {
-    fk_vec3 p = centre[j * stride], m = centre[-j * stride];
-    sum[j] = fk_vec3_add(p, m);
-    dif[j] = fk_vec3_sub(p, m);
-    fmax = vmax(fmax, vmax(vabs(p), vabs(m)));
+  fk_vec3 big = vabs(f0);
+  double a[3][2][3]; /* [derivative][order][component], unscaled */
+  for (int k = 0; k < 2; k++) {
+    const double w0 = d->w[1][k][R];
+    a[0][k][0] = a[0][k][1] = a[0][k][2] = 0.0;
+    a[2][k][0] = a[2][k][1] = a[2][k][2] = 0.0;
+    a[1][k][0] = w0 * f0.x;
+    a[1][k][1] = w0 * f0.y;
+    a[1][k][2] = w0 * f0.z;
   }
-
-  fk_vec3 D[3][2];
-  for (int m = 1; m <= 3; m++)
+  for (int j = 1; j <= R; j++) {
+    const fk_vec3 p = centre[j * stride], m = centre[-j * stride];
+    const double s[3] = {p.x + m.x, p.y + m.y, p.z + m.z};
+    const double q[3] = {p.x - m.x, p.y - m.y, p.z - m.z};
+    big = vmax(big, vmax(vabs(p), vabs(m)));
     for (int k = 0; k < 2; k++) {
-      const double *w = d->w[m - 1][k] + R;
-      fk_vec3 acc = m % 2 ? (fk_vec3){0, 0, 0} : fk_vec3_scale(f0, w[0]);
-      const fk_vec3 *pairs = m % 2 ? dif : sum;
-      for (int j = 1; j <= R; j++) {
-        acc.x += w[j] * pairs[j].x;
-        acc.y += w[j] * pairs[j].y;
-        acc.z += w[j] * pairs[j].z;
+      const double w1 = d->w[0][k][R + j], w2 = d->w[1][k][R + j],
+                   w3 = d->w[2][k][R + j];
+      for (int c = 0; c < 3; c++) {
+        a[0][k][c] += w1 * q[c];
+        a[1][k][c] += w2 * s[c];
+        a[2][k][c] += w3 * q[c];
       }
-      D[m - 1][k] = acc;
     }
+  }
 
   out->t = t;
   out->h = h;
@@ -88,18 +93,18 @@ void fk_diff_apply(const fk_diff *d, const fk_vec3 *centre, long stride,
   out->err[0] = fk_vec3_scale(vabs(f0), FK_DIFF_U);
   /* F, per component: the values on the stencil plus the rounding of the
    * nodes t + j h, which moves alpha by up to |alpha'| eps/2 |t + j h|. */
-  const double reach = fabs(t) + R * h;
-  const fk_vec3 F = fk_vec3_add(
-      fmax, fk_vec3_scale(vabs(D[0][0]), NODE_ROUNDING * reach / h));
-  double hm = 1.0;
+  const double reach = fabs(t) + R * h, inv_h = 1.0 / h;
+  const fk_vec3 D1 = {a[0][0][0], a[0][0][1], a[0][0][2]};
+  const fk_vec3 F = fk_vec3_add(big, fk_vec3_scale(vabs(D1), NODE_ROUNDING * reach * inv_h));
+  double scale = 1.0;
   for (int m = 1; m <= 3; m++) {
-    hm *= h;
-    double rp = FK_DIFF_U * d->wsum[m - 1][0] / hm;
-    double rq = FK_DIFF_U * d->wsum[m - 1][1] / hm;
-    out->d[m] = fk_vec3_scale(D[m - 1][0], 1.0 / hm);
-    out->err[m] = fk_vec3_add(
-        fk_vec3_scale(vabs(fk_vec3_sub(D[m - 1][0], D[m - 1][1])), 1.0 / hm),
-        fk_vec3_scale(F, 2.0 * rp + rq));
+    scale *= inv_h;
+    const double *p = a[m - 1][0], *q = a[m - 1][1];
+    const double round = FK_DIFF_U * (2.0 * d->wsum[m - 1][0] + d->wsum[m - 1][1]) * scale;
+    out->d[m] = (fk_vec3){p[0] * scale, p[1] * scale, p[2] * scale};
+    out->err[m] = (fk_vec3){fabs(p[0] - q[0]) * scale + F.x * round,
+                            fabs(p[1] - q[1]) * scale + F.y * round,
+                            fabs(p[2] - q[2]) * scale + F.z * round};
   }
 }
 

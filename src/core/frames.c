@@ -1,8 +1,13 @@
+#define _POSIX_C_SOURCE 200809L /* sysconf */
 #include "frenetkit/frames.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#ifndef __STDC_NO_THREADS__
+#include <threads.h>
+#endif
+#include <unistd.h>
 
 #include "frenetkit/diff.h"
 #include "frenetkit/frenet.h"
@@ -66,9 +71,70 @@ static int finite3(fk_vec3 v) {
   return isfinite(v.x) && isfinite(v.y) && isfinite(v.z);
 }
 
+/* s(t_i) from the speed v and its rate v' (stashed in arclength). */
+static void integrate_arclength(fk_frames *f) {
+  double prev_rate = f->arclength[0];
+  f->arclength[0] = 0.0;
+  for (size_t i = 1; i < f->n; i++) {
+    double h = f->t[i] - f->t[i - 1], rate = f->arclength[i];
+    f->arclength[i] = f->arclength[i - 1] +
+                      0.5 * h * (f->speed[i - 1] + f->speed[i]) +
+                      h * h / 12.0 * (prev_rate - rate);
+    prev_rate = rate;
+  }
+}
+
+/* The step: one h from the pilots' median; per-sample steps if the pilots
+ * disagree; a whole number k of sample spacings when that is close. */
+static fk_status choose_step(const fk_diff *d, fk_alpha_fn alpha, const void *ctx,
+                             double t0, double t1, size_t n, fk_frames *out,
+                             double *bad_t) {
+  double pilot[PILOTS];
+  for (int j = 0; j < PILOTS; j++) {
+    double t = t0 + (t1 - t0) * j / (PILOTS - 1);
+    pilot[j] = fk_diff_auto_step(d, alpha, ctx, t);
+    if (isnan(pilot[j])) {
+      if (bad_t) *bad_t = t;
+      return FK_ENONFINITE;
+    }
+  }
+  qsort(pilot, PILOTS, sizeof pilot[0], cmp_double);
+  out->step = pilot[PILOTS / 2];
+  out->step_mode = pilot[PILOTS - 1] > MAX_PILOT_RATIO * pilot[0]
+                       ? FK_STEP_PER_SAMPLE : FK_STEP_DIRECT;
+  out->grid_stride = 0;
+  const double dt = (t1 - t0) / (double)(n - 1);
+  const double k = floor(out->step / dt + 0.5);
+  /* The grid evaluates alpha at n + 2 R k samples: allow up to 3n. */
+  if (out->step_mode == FK_STEP_DIRECT && k >= MIN_GRID_STRIDE &&
+      k * fk_diff_half_width(d) <= (double)n) {
+    out->step_mode = FK_STEP_GRID;
+    out->grid_stride = (size_t)k;
+    out->step = k * dt;
+  }
+  return FK_OK;
+}
+
+/* One contiguous chunk [i0, i1) of the samples, swept by one thread. Its
+ * lift is sign-continuous within the chunk; the chunks are joined after. */
+typedef struct chunk {
+  const fk_diff *d;
+  fk_alpha_fn alpha;
+  const void *ctx;
+  double t0, t1;
+  fk_frames *out;
+  long i0, i1;
+  /* results */
+  fk_status status;
+  double bad_t;
+  size_t degenerate_count;
+  double so3_residual_max;
+} chunk;
+
 /* Store sample i from its jet. */
-static void store(fk_frames *f, size_t i, const fk_jet *jet,
-                  fk_quat *last_q, int *have_last) {
+static void store(chunk *c, long i, const fk_jet *jet, fk_quat *last_q,
+                  int *have_last) {
+  fk_frames *f = c->out;
   fk_frenet fr;
   fk_frenet_from_jet(jet, &fr);
   const fk_vec3 zero = {0, 0, 0};
@@ -85,14 +151,14 @@ static void store(fk_frames *f, size_t i, const fk_jet *jet,
   f->arclength[i] = fr.speed_rate; /* stashed; integrated afterwards */
   f->degenerate[i] = (unsigned char)fr.degenerate;
   if (fr.degenerate) {
-    f->degenerate_count++;
+    c->degenerate_count++;
     f->quaternion[i] = (fk_quat){0, 0, 0, 0};
     f->rotation_vector[i] = zero;
     return;
   }
   fk_mat3 F = fk_frenet_matrix(&fr);
   double res = fk_so3_residual(F);
-  if (res > f->so3_residual_max) f->so3_residual_max = res;
+  if (res > c->so3_residual_max) c->so3_residual_max = res;
   fk_quat q = fk_quat_from_mat3(F);
   if (*have_last && fk_quat_dot(q, *last_q) < 0.0) q = fk_quat_neg(q);
   f->quaternion[i] = q;
@@ -101,99 +167,171 @@ static void store(fk_frames *f, size_t i, const fk_jet *jet,
   *have_last = 1;
 }
 
-/* s(t_i) from the speed v and its rate v' (stashed in arclength). */
-static void integrate_arclength(fk_frames *f) {
-  double prev_rate = f->arclength[0];
-  f->arclength[0] = 0.0;
-  for (size_t i = 1; i < f->n; i++) {
-    double h = f->t[i] - f->t[i - 1], rate = f->arclength[i];
-    f->arclength[i] = f->arclength[i - 1] +
-                      0.5 * h * (f->speed[i - 1] + f->speed[i]) +
-                      h * h / 12.0 * (prev_rate - rate);
-    prev_rate = rate;
+static fk_status not_finite(chunk *c, double t) {
+  c->bad_t = t;
+  return FK_ENONFINITE;
+}
+
+/* Grid mode: alpha once per sample, kept in a ring of the 2 R k + 1 samples
+ * that the current stencil spans (a few MB even at 10^7 samples), so the
+ * stencils are samples and no evaluation is repeated. */
+static fk_status sweep_grid(chunk *c) {
+  const fk_diff *d = c->d;
+  const long R = fk_diff_half_width(d), k = (long)c->out->grid_stride;
+  const long n = (long)c->out->n, W = 2 * R * k + 1;
+  fk_vec3 *ring = malloc((size_t)W * sizeof *ring);
+  if (!ring) return FK_ENOMEM;
+  fk_status st = FK_OK;
+  /* Ring slot of sample s: (s - i0 + R k) mod W. */
+  for (long s = c->i0 - R * k; s < c->i0 + R * k && st == FK_OK; s++) {
+    double t = sample_t(c->t0, c->t1, n, s);
+    ring[s - c->i0 + R * k] = c->alpha(t, c->ctx);
+    if (!finite3(ring[s - c->i0 + R * k])) st = not_finite(c, t);
   }
+  long pos[2 * FK_DIFF_MAX_HALF_WIDTH + 1]; /* slot of node j, j = -R..R */
+  for (long j = 0; j <= 2 * R; j++) pos[j] = j * k;
+  long newest = W - 1;
+  fk_quat last_q = {1, 0, 0, 0};
+  int have_last = 0;
+  for (long i = c->i0; i < c->i1 && st == FK_OK; i++) {
+    double tn = sample_t(c->t0, c->t1, n, i + R * k);
+    ring[newest] = c->alpha(tn, c->ctx);
+    if (!finite3(ring[newest])) {
+      st = not_finite(c, tn);
+      break;
+    }
+    newest = newest + 1 == W ? 0 : newest + 1;
+    fk_vec3 f[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
+    for (long j = 0; j <= 2 * R; j++) {
+      f[j] = ring[pos[j]];
+      pos[j] = pos[j] + 1 == W ? 0 : pos[j] + 1;
+    }
+    fk_jet jet;
+    fk_diff_apply(d, f + R, 1, sample_t(c->t0, c->t1, n, i), c->out->step, &jet);
+    store(c, i, &jet, &last_q, &have_last);
+  }
+  free(ring);
+  return st;
+}
+
+/* Direct and per-sample modes: alpha evaluated on each stencil. */
+static fk_status sweep_direct(chunk *c) {
+  const long n = (long)c->out->n;
+  fk_quat last_q = {1, 0, 0, 0};
+  int have_last = 0;
+  for (long i = c->i0; i < c->i1; i++) {
+    double t = sample_t(c->t0, c->t1, n, i);
+    double h = c->out->step_mode == FK_STEP_PER_SAMPLE
+                   ? fk_diff_auto_step(c->d, c->alpha, c->ctx, t) : c->out->step;
+    fk_jet jet;
+    if (isnan(h) || fk_diff_at(c->d, c->alpha, c->ctx, t, h, &jet) != 0)
+      return not_finite(c, t);
+    store(c, i, &jet, &last_q, &have_last);
+  }
+  return FK_OK;
+}
+
+static int sweep(void *arg) {
+  chunk *c = arg;
+  c->status = c->out->step_mode == FK_STEP_GRID ? sweep_grid(c) : sweep_direct(c);
+  return 0;
+}
+
+/* Chunk c's lift continues chunk c-1's: flip it where the first regular
+ * quaternion of c points away from the last regular one before it. */
+static void join_lifts(fk_frames *f, const chunk *chunks, int nchunks) {
+  long last = -1; /* last regular sample so far */
+  for (int c = 0; c < nchunks; c++) {
+    long first = chunks[c].i0;
+    while (first < chunks[c].i1 && f->degenerate[first]) first++;
+    if (first == chunks[c].i1) continue;
+    if (last >= 0 && fk_quat_dot(f->quaternion[first], f->quaternion[last]) < 0)
+      for (long i = first; i < chunks[c].i1; i++)
+        f->quaternion[i] = fk_quat_neg(f->quaternion[i]);
+    last = chunks[c].i1 - 1;
+    while (f->degenerate[last]) last--;
+  }
+}
+
+/* Threads: FRENETKIT_THREADS if set (1..FK_MAX_THREADS), else the number of
+ * online processors; one thread below MIN_SAMPLES_PER_THREAD samples each,
+ * where starting threads costs more than it saves. */
+#define FK_MAX_THREADS 64
+#define MIN_SAMPLES_PER_THREAD 20000
+static int thread_count(size_t n) {
+  long t = 1;
+#ifdef _SC_NPROCESSORS_ONLN
+  t = sysconf(_SC_NPROCESSORS_ONLN);
+#endif
+  const char *env = getenv("FRENETKIT_THREADS");
+  if (env) t = strtol(env, NULL, 10);
+  if (t < 1) t = 1;
+  if (t > FK_MAX_THREADS) t = FK_MAX_THREADS;
+  if ((size_t)t > n / MIN_SAMPLES_PER_THREAD) t = (long)(n / MIN_SAMPLES_PER_THREAD);
+  return t < 1 ? 1 : (int)t;
+}
+
+static fk_status sweep_all(const fk_diff *d, fk_alpha_fn alpha, const void *ctx,
+                           double t0, double t1, fk_frames *out, double *bad_t) {
+  chunk chunks[FK_MAX_THREADS];
+  const int T = thread_count(out->n);
+  const long n = (long)out->n;
+  for (int c = 0; c < T; c++)
+    chunks[c] = (chunk){.d = d, .alpha = alpha, .ctx = ctx, .t0 = t0, .t1 = t1,
+                        .out = out, .i0 = n * c / T, .i1 = n * (c + 1) / T};
+#if defined(__STDC_NO_THREADS__)
+  for (int c = 0; c < T; c++) sweep(&chunks[c]);
+#else
+  thrd_t tid[FK_MAX_THREADS];
+  int started[FK_MAX_THREADS] = {0};
+  for (int c = 1; c < T; c++) started[c] = thrd_create(&tid[c], sweep, &chunks[c]) == thrd_success;
+  sweep(&chunks[0]);
+  for (int c = 1; c < T; c++) {
+    if (started[c]) thrd_join(tid[c], NULL);
+    else sweep(&chunks[c]); /* no thread to be had: do it here */
+  }
+#endif
+  for (int c = 0; c < T; c++) {
+    if (chunks[c].status != FK_OK) {
+      if (bad_t && chunks[c].status == FK_ENONFINITE) *bad_t = chunks[c].bad_t;
+      return chunks[c].status;
+    }
+    out->degenerate_count += chunks[c].degenerate_count;
+    if (chunks[c].so3_residual_max > out->so3_residual_max)
+      out->so3_residual_max = chunks[c].so3_residual_max;
+  }
+  join_lifts(out, chunks, T);
+  return FK_OK;
+}
+
+static int valid_request(double t0, double t1, size_t n, int order, fk_diff *d) {
+  return n >= 2 && n <= FK_FRAMES_MAX_SAMPLES && isfinite(t0) && isfinite(t1) &&
+         t0 < t1 && fk_diff_init(d, order) == 0;
+}
+
+fk_status fk_frames_compute_into(fk_alpha_fn alpha, const void *ctx, double t0,
+                                 double t1, int order, fk_frames *out,
+                                 double *bad_t) {
+  fk_diff d;
+  if (!valid_request(t0, t1, out->n, order, &d)) return FK_EINVAL;
+  out->order = order;
+  out->degenerate_count = 0;
+  out->so3_residual_max = 0.0;
+  fk_status st = choose_step(&d, alpha, ctx, t0, t1, out->n, out, bad_t);
+  if (st == FK_OK) st = sweep_all(&d, alpha, ctx, t0, t1, out, bad_t);
+  if (st != FK_OK) return st;
+  integrate_arclength(out);
+  return out->degenerate_count == out->n ? FK_EDEGENERATE : FK_OK;
 }
 
 fk_status fk_frames_compute(fk_alpha_fn alpha, const void *ctx, double t0,
                             double t1, size_t n, int order, fk_frames *out,
                             double *bad_t) {
-  memset(out, 0, sizeof *out);
   fk_diff d;
-  if (n < 2 || n > FK_FRAMES_MAX_SAMPLES || !isfinite(t0) || !isfinite(t1) ||
-      !(t0 < t1) || fk_diff_init(&d, order) != 0)
-    return FK_EINVAL;
-  const long R = fk_diff_half_width(&d), nl = (long)n;
-
-  /* One step from the pilots' median; per-sample steps if they disagree. */
-  double pilot[PILOTS];
-  for (int j = 0; j < PILOTS; j++) {
-    double t = t0 + (t1 - t0) * j / (PILOTS - 1);
-    pilot[j] = fk_diff_auto_step(&d, alpha, ctx, t);
-    if (isnan(pilot[j])) {
-      if (bad_t) *bad_t = t;
-      return FK_ENONFINITE;
-    }
-  }
-  qsort(pilot, PILOTS, sizeof pilot[0], cmp_double);
-  double h = pilot[PILOTS / 2];
-  fk_step_mode mode = pilot[PILOTS - 1] > MAX_PILOT_RATIO * pilot[0]
-                          ? FK_STEP_PER_SAMPLE : FK_STEP_DIRECT;
-  const double dt = (t1 - t0) / (double)(n - 1);
-  long k = (long)floor(h / dt + 0.5);
-  fk_vec3 *grid = NULL;
-  /* The grid costs n + 2 R k values; allow it up to 3n. */
-  if (mode == FK_STEP_DIRECT && k >= MIN_GRID_STRIDE && R * k <= nl) {
-    grid = malloc((size_t)(nl + 2 * R * k) * sizeof *grid);
-    if (!grid) return FK_ENOMEM;
-    mode = FK_STEP_GRID;
-    h = (double)k * dt;
-  }
-  if (frames_alloc(out, n) != 0) {
-    free(grid);
-    return FK_ENOMEM;
-  }
-  out->order = order;
-  out->step = h;
-  out->step_mode = mode;
-  out->grid_stride = mode == FK_STEP_GRID ? (size_t)k : 0;
-
-  fk_status st = FK_OK;
-  if (grid) {
-    const long pad = R * k;
-    for (long i = -pad; i < nl + pad; i++) {
-      double t = sample_t(t0, t1, nl, i);
-      fk_vec3 p = alpha(t, ctx);
-      if (!finite3(p)) {
-        if (bad_t) *bad_t = t;
-        st = FK_ENONFINITE;
-        break;
-      }
-      grid[i + pad] = p;
-    }
-  }
-  fk_quat last_q = {1, 0, 0, 0};
-  int have_last = 0;
-  for (size_t i = 0; i < n && st == FK_OK; i++) {
-    double t = sample_t(t0, t1, nl, (long)i);
-    fk_jet jet;
-    if (mode == FK_STEP_GRID) {
-      fk_diff_apply(&d, grid + R * k + (long)i, k, t, h, &jet);
-    } else {
-      double hi = mode == FK_STEP_PER_SAMPLE
-                      ? fk_diff_auto_step(&d, alpha, ctx, t) : h;
-      if (isnan(hi) || fk_diff_at(&d, alpha, ctx, t, hi, &jet) != 0) {
-        if (bad_t) *bad_t = t;
-        st = FK_ENONFINITE;
-        break;
-      }
-    }
-    store(out, i, &jet, &last_q, &have_last);
-  }
-  free(grid);
-  if (st != FK_OK) {
-    fk_frames_free(out);
-    return st;
-  }
-  integrate_arclength(out);
-  return out->degenerate_count == n ? FK_EDEGENERATE : FK_OK;
+  memset(out, 0, sizeof *out);
+  if (!valid_request(t0, t1, n, order, &d)) return FK_EINVAL;
+  if (frames_alloc(out, n) != 0) return FK_ENOMEM;
+  fk_status st = fk_frames_compute_into(alpha, ctx, t0, t1, order, out, bad_t);
+  if (st != FK_OK && st != FK_EDEGENERATE) fk_frames_free(out);
+  return st;
 }

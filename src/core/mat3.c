@@ -150,8 +150,14 @@ double fk_mat3_norm(fk_mat3 A) {
 }
 
 double fk_mat3_orth_residual(fk_mat3 A) {
-  fk_mat3 G = fk_mat3_mul(fk_mat3_transpose(A), A);
-  int i;
-  for (i = 0; i < 3; i++) G.m[i][i] -= 1.0;
-  return fk_mat3_max_abs(G);
+  /* A^T A is symmetric: its six distinct entries, the column dot products. */
+  double r = 0.0;
+  for (int i = 0; i < 3; i++)
+    for (int j = i; j < 3; j++) {
+      double g = A.m[0][i] * A.m[0][j] + A.m[1][i] * A.m[1][j] + A.m[2][i] * A.m[2][j];
+      double e = fabs(i == j ? g - 1.0 : g);
+      if (isnan(e)) return e;
+      if (e > r) r = e;
+    }
+  return r;
 }

@@ -39,7 +39,14 @@ static double quat_max_abs(fk_quat q) {
  * relative to the largest). Requires q finite and nonzero. */
 static fk_quat quat_prescale(fk_quat q, int *e_out) {
   int e;
-  (void)frexp(quat_max_abs(q), &e);
+  double m = quat_max_abs(q);
+  /* The common case needs no scaling: squares of [2^-500, 2^500] neither
+   * overflow nor underflow, and frexp/ldexp cost as much as the rest. */
+  if (m >= 0x1p-500 && m <= 0x1p500) {
+    if (e_out) *e_out = 0;
+    return q;
+  }
+  (void)frexp(m, &e);
   if (e_out) *e_out = e;
   return fk_quat_make(ldexp(q.a, -e), ldexp(q.b, -e), ldexp(q.c, -e),
                       ldexp(q.d, -e));

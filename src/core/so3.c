@@ -101,7 +101,7 @@ fk_vec3 fk_quat_to_rotvec(fk_quat q) {
   n = fk_vec3_norm(v);
   if (n == 0) return fk_vec3_make(0.0, 0.0, 0.0); /* q real: identity */
   th = 2 * atan2(n, fabs(q.a)); /* in (0, pi] */
-  (void)fk_vec3_unit(v, &u);
+  u = fk_vec3_scale(v, 1.0 / n); /* n > 0 is finite: no need to rescale */
   if (q.a < 0) {
     u = fk_vec3_neg(u);
   } else if (q.a == 0) {

@@ -77,6 +77,11 @@ int fk_vec3_unit(fk_vec3 v, fk_vec3 *out) {
     if (out) *out = fk_vec3_make(0.0, 0.0, 0.0);
     return 0;
   }
+  if (m >= FK_VEC3_SAFE_MIN && m <= FK_VEC3_SAFE_MAX) { /* no scaling needed */
+    n = sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    if (out) *out = fk_vec3_make(v.x / n, v.y / n, v.z / n);
+    return 1;
+  }
   (void)frexp(m, &e);
   /* Exact scaling (a component may lose bits only if it is < 2^-1074 times
    * the largest, i.e. negligible): the scaled vector has max in [0.5, 1). */

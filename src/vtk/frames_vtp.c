@@ -1,5 +1,6 @@
 #include "frenetkit/frames_vtp.h"
 
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -15,44 +16,66 @@ static fk_vtk_status fail(fk_vtk_poly *p, char *err, size_t errlen,
   return s;
 }
 
-static int copy_f64(fk_vtk_poly *p, const char *name, const void *src,
-                    int ncomp, size_t n) {
-  double *dst = fk_vtk_poly_array_f64(p, name, ncomp);
-  if (!dst) return -1;
-  memcpy(dst, src, (size_t)ncomp * n * sizeof *dst);
-  return 0;
+/* The curve file's point arrays: name, components, and where fk_frames
+ * keeps them. */
+typedef struct array_slot { const char *name; int ncomp; size_t offset; } array_slot;
+#define SLOT(name, ncomp, field) {name, ncomp, offsetof(fk_frames, field)}
+static const array_slot curve_arrays[] = {
+    SLOT("t", 1, t), SLOT("T", 3, T), SLOT("N", 3, N), SLOT("B", 3, B),
+    SLOT("curvature", 1, curvature), SLOT("torsion", 1, torsion),
+    SLOT("curvature_error", 1, curvature_error),
+    SLOT("torsion_error", 1, torsion_error), SLOT("speed", 1, speed),
+    SLOT("arclength", 1, arclength), SLOT("quaternion", 4, quaternion),
+    SLOT("rotation_vector", 3, rotation_vector)};
+#define NSLOTS (sizeof curve_arrays / sizeof curve_arrays[0])
+
+static void **slot_of(fk_frames *f, const array_slot *s) {
+  return (void **)((char *)f + s->offset);
+}
+
+fk_vtk_status fk_frames_curve_poly(size_t n, fk_vtk_poly **poly, fk_frames *view,
+                                   char *err, size_t errlen) {
+  const char *where = "the curve's polydata";
+  fk_vtk_poly *p = fk_vtk_poly_create();
+  *poly = NULL;
+  memset(view, 0, sizeof *view);
+  view->n = n;
+  double *xyz = p ? fk_vtk_poly_points(p, n) : NULL;
+  if (!xyz) return fail(p, err, errlen, where, "cannot allocate the points");
+  view->point = (fk_vec3 *)xyz;
+  int64_t *off, *conn;
+  if (fk_vtk_poly_cells(p, FK_VTK_LINES, 1, n, &off, &conn) != FK_VTK_OK)
+    return fail(p, err, errlen, where, "cannot allocate the polyline");
+  off[0] = 0;
+  off[1] = (int64_t)n;
+  for (size_t i = 0; i < n; i++) conn[i] = (int64_t)i;
+  for (size_t k = 0; k < NSLOTS; k++) {
+    double *a = fk_vtk_poly_array_f64(p, curve_arrays[k].name, curve_arrays[k].ncomp);
+    if (!a) return fail(p, err, errlen, where, "cannot allocate a point array");
+    *slot_of(view, &curve_arrays[k]) = a;
+  }
+  view->degenerate = fk_vtk_poly_array_u8(p, "degenerate", 1);
+  if (!view->degenerate)
+    return fail(p, err, errlen, where, "cannot allocate a point array");
+  if (fk_vtk_poly_set_normals(p, "N") != FK_VTK_OK)
+    return fail(p, err, errlen, where, "cannot set the normals");
+  *poly = p;
+  return FK_VTK_OK;
 }
 
 fk_vtk_status fk_frames_write_curve(const fk_frames *f, const char *path,
                                     fk_vtk_compression c, char *err,
                                     size_t errlen) {
-  const size_t n = f->n;
-  fk_vtk_poly *p = fk_vtk_poly_create();
-  double *xyz = p ? fk_vtk_poly_points(p, n) : NULL;
-  if (!xyz) return fail(p, err, errlen, path, "cannot allocate the points");
-  memcpy(xyz, f->point, 3 * n * sizeof *xyz);
-  int64_t *off, *conn;
-  if (fk_vtk_poly_cells(p, FK_VTK_LINES, 1, n, &off, &conn) != FK_VTK_OK)
-    return fail(p, err, errlen, path, "cannot allocate the polyline");
-  off[0] = 0;
-  off[1] = (int64_t)n;
-  for (size_t i = 0; i < n; i++) conn[i] = (int64_t)i;
-
-  const struct { const char *name; const void *data; int ncomp; } arrays[] = {
-      {"t", f->t, 1}, {"T", f->T, 3}, {"N", f->N, 3}, {"B", f->B, 3},
-      {"curvature", f->curvature, 1}, {"torsion", f->torsion, 1},
-      {"curvature_error", f->curvature_error, 1},
-      {"torsion_error", f->torsion_error, 1}, {"speed", f->speed, 1},
-      {"arclength", f->arclength, 1}, {"quaternion", f->quaternion, 4},
-      {"rotation_vector", f->rotation_vector, 3}};
-  for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
-    if (copy_f64(p, arrays[k].name, arrays[k].data, arrays[k].ncomp, n))
-      return fail(p, err, errlen, path, "cannot allocate a point array");
-  unsigned char *deg = fk_vtk_poly_array_u8(p, "degenerate", 1);
-  if (!deg) return fail(p, err, errlen, path, "cannot allocate a point array");
-  memcpy(deg, f->degenerate, n);
-  if (fk_vtk_poly_set_normals(p, "N") != FK_VTK_OK ||
-      fk_vtk_poly_write(p, path, c, 0) != FK_VTK_OK)
+  fk_vtk_poly *p;
+  fk_frames view;
+  fk_vtk_status s = fk_frames_curve_poly(f->n, &p, &view, err, errlen);
+  if (s != FK_VTK_OK) return s;
+  memcpy(view.point, f->point, f->n * sizeof *f->point);
+  memcpy(view.degenerate, f->degenerate, f->n);
+  for (size_t k = 0; k < NSLOTS; k++)
+    memcpy(*slot_of(&view, &curve_arrays[k]), *slot_of((fk_frames *)f, &curve_arrays[k]),
+           f->n * (size_t)curve_arrays[k].ncomp * sizeof(double));
+  if (fk_vtk_poly_write(p, path, c, 0) != FK_VTK_OK)
     return fail(p, err, errlen, path, "cannot write");
   fk_vtk_poly_free(p);
   return FK_VTK_OK;

@@ -18,6 +18,10 @@
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
 #include <vtkFloatArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationDoubleVectorKey.h>
+#include <vtkInformationInformationVectorKey.h>
+#include <vtkInformationVector.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -42,6 +46,7 @@
 #include <vector>
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 // The C side sees int64_t / int32_t; VTK stores vtkTypeInt64 / vtkTypeInt32.
@@ -165,6 +170,26 @@ std::string quoted(const char *s)
     return std::string("'") + (s ? s : "(null)") + "'";
 }
 
+// malloc for the large buffers, in transparent huge pages where Linux has
+// them: first touching fresh memory is the largest single cost of writing a
+// 10^6-sample analysis on a virtual machine (measured: 30% of the run, 4 KiB
+// page faults at ~10 us each), and 2 MiB pages take ~500 times fewer faults.
+// The memory is free()-able either way.
+void *alloc_large(size_t bytes)
+{
+#if defined(MADV_HUGEPAGE)
+    const size_t huge = size_t(2) << 20;
+    if (bytes >= 2 * huge) {
+        void *mem = nullptr;
+        if (posix_memalign(&mem, huge, bytes) != 0)
+            return nullptr;
+        (void)madvise(mem, bytes, MADV_HUGEPAGE); // advice only: fine if refused
+        return mem;
+    }
+#endif
+    return std::malloc(bytes);
+}
+
 // Allocate `ntuples` tuples of `ncomp` components in a fresh VTK array.
 // Returns nullptr (with status set) on failure.
 //
@@ -199,7 +224,7 @@ vtkSmartPointer<ArrayT> make_array(const fk_vtk_poly *p, const char *fn, const s
     a->SetNumberOfComponents(ncomp);
     if (nvalues == 0)
         return a;
-    V *mem = static_cast<V *>(std::malloc(nvalues * sizeof(V)));
+    V *mem = static_cast<V *>(alloc_large(nvalues * sizeof(V)));
     if (!mem) {
         set_status(p, FK_VTK_ENOMEM, std::string(fn) + ": " + what + ": cannot allocate " +
                                          std::to_string(ntuples) + " x " + std::to_string(ncomp) +
@@ -405,6 +430,70 @@ void copy_err(char *err, size_t errlen, const char *msg) noexcept
 void copy_err(char *err, size_t errlen, const std::string &msg) noexcept
 {
     copy_err(err, errlen, msg.c_str());
+}
+
+} // namespace
+
+namespace {
+
+// vtkXMLWriter stores each array's range (RangeMin/RangeMax), and VTK's own
+// range computation is the slowest part of writing a large file (measured:
+// 40% of `analyze -n 1000000`, 28% in the per-component ranges). Compute
+// those here in one plain pass and put them in the array's range cache (the
+// PER_COMPONENT keys vtkDataArray::GetRange reads, cleared by any later
+// Modified()), so the writer finds them ready. The magnitude range of
+// vectors is left to VTK: its cache key (L2_NORM_RANGE) would be written
+// into the file as an InformationKey element.
+template <typename T>
+void prime_range(vtkDataArray *a, const T *v)
+{
+    const vtkIdType n = a->GetNumberOfTuples();
+    const int nc = a->GetNumberOfComponents();
+    if (n == 0)
+        return;
+    std::vector<double> lo(static_cast<size_t>(nc), std::numeric_limits<double>::infinity());
+    std::vector<double> hi(static_cast<size_t>(nc), -std::numeric_limits<double>::infinity());
+    for (vtkIdType i = 0; i < n; ++i) {
+        for (int c = 0; c < nc; ++c) {
+            const double x = static_cast<double>(v[i * nc + c]);
+            if (x < lo[static_cast<size_t>(c)]) lo[static_cast<size_t>(c)] = x;
+            if (x > hi[static_cast<size_t>(c)]) hi[static_cast<size_t>(c)] = x;
+        }
+    }
+    for (int c = 0; c < nc; ++c)
+        if (!(lo[static_cast<size_t>(c)] <= hi[static_cast<size_t>(c)]))
+            return; // NaN everywhere in a component: leave it to VTK
+    vtkInformation *info = a->GetInformation();
+    vtkNew<vtkInformationVector> per;
+    per->SetNumberOfInformationObjects(nc);
+    for (int c = 0; c < nc; ++c) {
+        const double r[2] = {lo[static_cast<size_t>(c)], hi[static_cast<size_t>(c)]};
+        per->GetInformationObject(c)->Set(vtkDataArray::COMPONENT_RANGE(), r, 2);
+    }
+    info->Set(vtkAbstractArray::PER_COMPONENT(), per);
+}
+
+void prime_range(vtkDataArray *a)
+{
+    if (!a)
+        return;
+    switch (a->GetDataType()) {
+    case VTK_DOUBLE: prime_range(a, static_cast<const double *>(a->GetVoidPointer(0))); break;
+    case VTK_FLOAT: prime_range(a, static_cast<const float *>(a->GetVoidPointer(0))); break;
+    case VTK_UNSIGNED_CHAR:
+        prime_range(a, static_cast<const unsigned char *>(a->GetVoidPointer(0)));
+        break;
+    default: break; // VTK computes the others itself
+    }
+}
+
+void prime_ranges(vtkPolyData *pd)
+{
+    if (pd->GetPoints())
+        prime_range(pd->GetPoints()->GetData());
+    vtkPointData *pointdata = pd->GetPointData();
+    for (int i = 0; i < pointdata->GetNumberOfArrays(); ++i)
+        prime_range(pointdata->GetArray(i));
 }
 
 } // namespace
@@ -651,6 +740,7 @@ fk_vtk_status fk_vtk_poly_write(const fk_vtk_poly *p, const char *path, fk_vtk_c
                                   std::strerror(err));
         }
         w->SetFileName(tmp.c_str());
+        prime_ranges(p->pd);
         errno = 0;
         const int wrote = w->Write();
         const int saved_errno = errno;
