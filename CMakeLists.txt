@@ -35,6 +35,15 @@ if(NOT DEFINED CMAKE_INSTALL_RPATH)
 endif()
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
+# Link-time optimisation: the small vector functions (vec3.c, quat.c) are
+# inlined into the per-sample loop, ~1.3x faster (README, Performance). Off
+# under the sanitizers, which want the functions as they are.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT FK_IPO LANGUAGES C)
+if(FK_IPO AND NOT FK_SANITIZE AND NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+endif()
+
 # ---- core: C11 + libm only -------------------------------------------------
 file(GLOB FK_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.c curves/*.c)
 add_library(frenetkit ${FK_CORE_SOURCES})

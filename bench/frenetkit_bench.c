@@ -1,6 +1,7 @@
 /* make bench: the helix at 10^6 samples, every number measured in this run.
  *   (1) alpha alone, once per sample: the floor to compare against
- *   (2) differentiation + frames + quaternions + rotation vectors
+ *   (2) differentiation + frames + quaternions + rotation vectors (with the
+ *       threads fk_frames_compute uses: FRENETKIT_THREADS, else all cores)
  *   (3) the whole analyze run: (2) + tube + writing .vtp and .json
  *   (4) the peer: VTK alone (vtkTubeFilter, default normals; default zlib)
  *   (5) peak memory of `frenetkit analyze` per sample (a child process)
@@ -60,10 +61,17 @@ int main(int argc, char **argv) {
     bare[r] = now() - s;
     sink = acc;
   }
+  /* (2) into buffers that exist already (what it costs to compute), and
+   * (2') with fresh ones (what it costs on this machine, where first
+   * touching new memory is expensive). */
   fk_frames f;
+  double cold[REPS];
   for (int r = 0; r < REPS; r++) {
     double s = now();
     if (fk_frames_compute(c->alpha, p, t0, t1, N, 8, &f, NULL) != FK_OK) return 1;
+    cold[r] = now() - s;
+    s = now();
+    if (fk_frames_compute_into(c->alpha, p, t0, t1, 8, &f, NULL) != FK_OK) return 1;
     frames[r] = now() - s;
     if (r + 1 < REPS) fk_frames_free(&f);
   }
@@ -115,13 +123,15 @@ int main(int argc, char **argv) {
       WEXITSTATUS(status) == 0 && getrusage(RUSAGE_CHILDREN, &ru) == 0)
     maxrss_kb = ru.ru_maxrss;
 
-  double b = median(bare, REPS), fr = median(frames, REPS);
+  double b = median(bare, REPS), fr = median(frames, REPS), co = median(cold, REPS);
   double w = median(whole, SLOW_REPS), pe = median(peer, SLOW_REPS);
   printf("helix, %d samples, order 8, tube of %d sides (medians of %d / %d runs)\n",
          N, SIDES, REPS, SLOW_REPS);
   printf("(1) alpha once per sample          %8.1f ns/sample\n", 1e9 * b / N);
   printf("(2) frames, quaternions, log       %8.1f ns/sample  = %.1f x (1)\n",
          1e9 * fr / N, fr / b);
+  printf("    the same into fresh memory     %8.1f ns/sample  = %.1f x (1)\n",
+         1e9 * co / N, co / b);
   printf("(3) whole analyze (tube, writing)  %8.3f s\n", w);
   printf("(4) VTK alone (vtkTubeFilter, zlib)%8.3f s  = %.1f x (3)\n", pe, pe / w);
   if (maxrss_kb > 0)

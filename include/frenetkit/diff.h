@@ -22,11 +22,16 @@
  *               |alpha| on the stencil plus |t| |alpha'| / 4 (the rounding
  *               of the nodes themselves) and u = 2 eps (alpha to about an
  *               ulp, plus the sums); all per component.
- * The reported value is D_p and its bound is |D_p - D_(p+2)| + 2 R_p + R_(p+2)
- * (R = the rounding bound): the difference contains both rounding errors, so
- * they are added back twice over for D_p and once for D_(p+2). The rounding
- * bound is a worst case: where it dominates (third derivatives at the
- * optimal step) it is 10-50x the actual rounding error.
+ * The reported value is D_p. With D_p = x + T_p + E_p and D_q = x + T_q + E_q
+ * (q = p + 2; truncation T, rounding |E| <= R) and |T_q| <= |T_p| / 2, which
+ * holds in the asymptotic range where the step is chosen (T_q / T_p =
+ * O(h^2 / L^2)), |T_p| <= |D_p - D_q| + |T_q| + R_p + R_q gives
+ *   |D_p - x| <= 2 |D_p - D_q| + 3 R_p + 2 R_q,
+ * the bound reported, per component. The factor 2 is not decoration: on
+ * the helix the next truncation term has the opposite sign, and without it
+ * the bound of order 2 falls below the true error. The rounding bound is a
+ * worst case: where it dominates (third derivatives at the optimal step)
+ * it is 10-100x the actual rounding error.
  *
  * Step. The error is smallest where truncation and rounding balance, at
  * h ~ L eps^(1/(p+m)) for a curve whose derivatives scale with a length L

@@ -100,11 +100,13 @@ void fk_diff_apply(const fk_diff *d, const fk_vec3 *centre, long stride,
   for (int m = 1; m <= 3; m++) {
     scale *= inv_h;
     const double *p = a[m - 1][0], *q = a[m - 1][1];
-    const double round = FK_DIFF_U * (2.0 * d->wsum[m - 1][0] + d->wsum[m - 1][1]) * scale;
+    /* 2 |D_p - D_q| + 3 R_p + 2 R_q: see diff.h */
+    const double round = FK_DIFF_U * (3.0 * d->wsum[m - 1][0] + 2.0 * d->wsum[m - 1][1]) * scale;
+    const double dif = 2.0 * scale;
     out->d[m] = (fk_vec3){p[0] * scale, p[1] * scale, p[2] * scale};
-    out->err[m] = (fk_vec3){fabs(p[0] - q[0]) * scale + F.x * round,
-                            fabs(p[1] - q[1]) * scale + F.y * round,
-                            fabs(p[2] - q[2]) * scale + F.z * round};
+    out->err[m] = (fk_vec3){fabs(p[0] - q[0]) * dif + F.x * round,
+                            fabs(p[1] - q[1]) * dif + F.y * round,
+                            fabs(p[2] - q[2]) * dif + F.z * round};
   }
 }
 

@@ -85,3 +85,22 @@ if(FK_PVBATCH AND FK_XVFB_RUN)
   set_tests_properties(paraview.detects_tilt_N PROPERTIES PASS_REGULAR_EXPRESSION
     "FAIL defect_tilt_N.vtp: \\|F\\^T F - I\\| = [0-9.e-]+ > 1e-12 at point 200")
 endif()
+
+# The real thing: `frenetkit analyze` for the chapter's three curves, opened,
+# checked and rendered by ParaView itself.
+set(_fk_cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli_outputs)
+add_test(NAME paraview.cli_outputs_generate
+  COMMAND ${CMAKE_COMMAND} -DOUT=${_fk_cli_out} -DCLI=$<TARGET_FILE:frenetkit_cli>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/generate_cli_outputs.cmake)
+set_tests_properties(paraview.cli_outputs_generate PROPERTIES FIXTURES_SETUP fk_pv_cli_outputs)
+if(FK_PVBATCH AND FK_XVFB_RUN)
+  add_test(NAME paraview.cli_outputs
+    COMMAND ${FK_XVFB_RUN} -a -s "-screen 0 1024x768x24 -noreset"
+      ${FK_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.py
+      ${_fk_cli_out} helix twisted_cubic viviani --png-dir ${_fk_cli_out}/png)
+else()
+  add_test(NAME paraview.cli_outputs
+    COMMAND ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_BINARY_DIR}/missing_paraview.cmake)
+endif()
+set_tests_properties(paraview.cli_outputs PROPERTIES
+  FIXTURES_REQUIRED fk_pv_cli_outputs TIMEOUT 300)

@@ -30,8 +30,8 @@ fetches the data (servermanager.Fetch) and checks:
       no NaN/inf.
     * rendered coloured by curvature with a scalar bar to PNGDIR/NAME_tube.png
       (600x400; PNGDIR defaults to DIR); the PNG, read back with vtkPNGReader,
-      must not be blank: > 5% of its pixels differ from the background and it
-      has at least 8 distinct colours.
+      must not be blank: left of the scalar bar, > 1% of its pixels differ
+      from the background and it has at least 8 distinct colours.
 
 Prints one line per failed check and a summary; exits 0 if everything passed,
 1 if any check failed, 2 on a usage error.
@@ -59,11 +59,14 @@ TOL_ROTVEC = 1e-12
 # exactly pi the computed angle may round up by an ulp, hence pi (1 + 1e-15)
 # (1e-15 ~ 4.5 eps).
 ROTVEC_MAX = math.pi * (1 + 1e-15)
-# The PNG is "not blank": more than 5% of the 600x400 pixels differ from the
-# background (a tube filling the view covers far more; an empty render or a
-# lone scalar bar covers less) and at least 8 distinct colours (shading of a
-# tube plus a colour ramp give hundreds; a flat or blank image gives 1 or 2).
-MIN_FOREGROUND = 0.05
+# The PNG is "not blank": counted left of the scalar bar (which is placed in
+# the right quarter, so it cannot pass for a tube), more than 1% of the pixels
+# differ from the background (a tube of radius 1/50 of the curve's diagonal
+# covers 3-8% here; an empty render covers 0) and there are at least 8
+# distinct colours (shading of a tube plus a colour ramp give hundreds; a
+# flat or blank image gives 1 or 2).
+MIN_FOREGROUND = 0.01
+BAR_X = 0.75  # the scalar bar's left edge, as a fraction of the width
 MIN_COLOURS = 8
 # A channel value within 2/255 of the background counts as background
 # (antialiasing and colour rounding move values by 1).
@@ -306,6 +309,8 @@ def render(ck, where, reader, png_path):
     bar.ComponentTitle = ""
     bar.TitleColor = [0, 0, 0]
     bar.LabelColor = [0, 0, 0]
+    bar.WindowLocation = "Any Location"
+    bar.Position = [BAR_X + 0.02, 0.1]
     view.ResetCamera()
     view.GetActiveCamera().Elevation(-60)  # oblique: shows the tube's length
     view.ResetCamera()
@@ -323,6 +328,7 @@ def render(ck, where, reader, png_path):
     dims = img.GetDimensions()
     ck.check(dims[0] == 600 and dims[1] == 400, where, f"PNG is {dims[0]}x{dims[1]}, want 600x400")
     px = vtk_to_numpy(img.GetPointData().GetScalars())[:, :3].astype(int)
+    px = px.reshape(dims[1], dims[0], 3)[:, : int(BAR_X * dims[0])].reshape(-1, 3)
     bg = np.round(np.array(BACKGROUND) * 255).astype(int)
     fg = np.any(np.abs(px - bg[None]) > BG_SLACK, axis=1).mean()
     colours = np.unique(px, axis=0).shape[0]
