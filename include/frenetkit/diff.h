@@ -4,7 +4,10 @@
  *   int    fk_diff_init(fk_diff *d, int order);
  *   int    fk_diff_half_width(const fk_diff *d);
  *   void   fk_diff_apply(const fk_diff *d, const fk_vec3 *centre, long stride,
- *                        double t, double h, fk_jet *out);
+ *                        const double *node_error, double t, double h,
+ *                        fk_jet *out);
+ *   void   fk_diff_bound(const fk_diff *d, fk_jet *jet, fk_vec3 noise);
+ *   fk_vec3 fk_diff_pool_noise(const fk_jet *jets, size_t n);
  *   int    fk_diff_at(const fk_diff *d, fk_alpha_fn alpha, const void *ctx,
  *                     double t, double h, fk_jet *out);
  *   double fk_diff_scale(const fk_jet *pilot, double t);
@@ -13,25 +16,36 @@
  *                            const void *ctx, double t);
  *
  * Method. Derivative m (1, 2, 3) of accuracy order p (2, 4, 6, 8) is the
- * central difference on the nodes t + j h with Fornberg's weights (p + 1
+ * central difference D_p on the nodes t + j h with Fornberg's weights (p + 1
  * nodes for m = 1, 2; p + 3 for m = 3). Its error has two parts:
- *   truncation  ~ C h^p |alpha^(p+m)|, estimated by |D_p - D_(p+2)|, the
- *               difference from the same derivative one order higher (that
- *               one's own truncation error is smaller by O(h^2/L^2));
- *   rounding    <= u F S_m / h^m, where S_m is the sum of |weights|, F bounds
- *               |alpha| on the stencil plus |t| |alpha'| / 4 (the rounding
- *               of the nodes themselves) and u = 2 eps (alpha to about an
- *               ulp, plus the sums); all per component.
- * The reported value is D_p. With D_p = x + T_p + E_p and D_q = x + T_q + E_q
- * (q = p + 2; truncation T, rounding |E| <= R) and |T_q| <= |T_p| / 2, which
- * holds in the asymptotic range where the step is chosen (T_q / T_p =
- * O(h^2 / L^2)), |T_p| <= |D_p - D_q| + |T_q| + R_p + R_q gives
- *   |D_p - x| <= 2 |D_p - D_q| + 3 R_p + 2 R_q,
- * the bound reported, per component. The factor 2 is not decoration: on
- * the helix the next truncation term has the opposite sign, and without it
- * the bound of order 2 falls below the true error. The rounding bound is a
- * worst case: where it dominates (third derivatives at the optimal step)
- * it is 10-100x the actual rounding error.
+ *   truncation T_p ~ C h^p |alpha^(p+m)|, estimated from D_q, the same
+ *            derivative one order higher (q = p + 2): with |T_q| <= |T_p|/2,
+ *            true in the asymptotic range where the step is chosen (T_q/T_p
+ *            = O(h^2/L^2)), |T_p| <= 2 |D_p - D_q| + 2 |E_p - E_q|. The
+ *            factor 2 is not decoration: on the helix the next truncation
+ *            term has the opposite sign and without it the bound of order 2
+ *            falls below the true error.
+ *   rounding E = sum_j w_j e_j / h^m, from the errors e_j of the values
+ *            alpha(t + j h). The rounding of the nodes themselves is known
+ *            and removed (fk_diff_apply); the function's own rounding is
+ *            measured, not assumed: the 2R-th difference of
+ *            the stencil values, sum_j (-1)^j C(2R, R+j) alpha(t + j h), is
+ *            noise alone (its truncation h^2R alpha^(2R) is 100x smaller at
+ *            the steps used), so |it| / ||C|| is a sample of the values'
+ *            standard deviation sigma. Pooled (root mean square, in
+ *            absolute terms: a component that cancels, like Viviani's
+ *            1 + cos t near t = pi, keeps the rounding of its terms) over
+ *            64 neighbouring samples, or 16 shifted stencils at a single
+ *            point, sigma gives
+ *            |E_p| + 2 |E_p - E_q| <= K sigma (||w_p|| + 2 ||w_p - w_q||) / h^m
+ *            with K = 6 (diff.c explains the number).
+ * So the bound, per component, is
+ *   |D_p - alpha^(m)| <= 2 |D_p - D_q| + K sigma (||w_p|| + 2||w_p - w_q||) / h^m.
+ * Measured: the true error is below it at every one of 10^5 samples per
+ * curve and order (tests/unit/test_frames.c), and the largest bar is 2-15x
+ * the largest true error for curvature, 4-75x for torsion (README,
+ * Accuracy). An assumed worst case (u eps |alpha| sum|w|) gave 150-700x
+ * for torsion.
  *
  * Step. The error is smallest where truncation and rounding balance, at
  * h ~ L eps^(1/(p+m)) for a curve whose derivatives scale with a length L
@@ -43,6 +57,8 @@
 #ifndef FRENETKIT_DIFF_H
 #define FRENETKIT_DIFF_H
 
+#include <stddef.h>
+
 #include "frenetkit/curve.h"
 #include "frenetkit/types.h"
 
@@ -53,19 +69,24 @@ typedef struct fk_diff {
   int half_width; /* R: nodes t + j h, |j| <= R, for order p + 2, m = 3 */
   /* w[m-1][k][j + R]: derivative m, order p + 2k, node j (zero-padded) */
   double w[3][2][2 * FK_DIFF_MAX_HALF_WIDTH + 1];
-  double wsum[3][2]; /* S_m: sum of |w| for each derivative and order */
+  double noise_gain[3]; /* ||w_p|| + 2 ||w_p - w_q|| per derivative */
+  double probe[2 * FK_DIFF_MAX_HALF_WIDTH + 1]; /* the 2R-th difference */
+  double probe_norm;                            /* ||probe|| */
 } fk_diff;
 
 /* A jet: alpha and its first three derivatives at t, with error bounds
  * per component: |d[m].x - alpha^(m)_x(t)| <= err[m].x, and so on, m = 1..3;
- * err[0] is the rounding of alpha(t) itself. Componentwise, because the
+ * err[0] bounds the rounding of alpha(t) itself. Componentwise, because the
  * components of a curve can differ in size by many orders (the twisted
  * cubic at t = 100: 10^2, 10^4, 10^6), and a norm bound would charge the
- * rounding of the largest to all of them. */
+ * rounding of the largest to all of them. trunc and noise are the parts
+ * err is made of (fk_diff_bound). */
 typedef struct fk_jet {
   double t, h;
   fk_vec3 d[4];
   fk_vec3 err[4];
+  fk_vec3 trunc[4]; /* 2 |D_p - D_q|, m = 1..3 */
+  fk_vec3 noise;    /* one sample of sigma, the values' rounding noise */
 } fk_jet;
 
 /* Prepare the weights of order 2, 4, 6 or 8. Returns 0, or -1 for any other
@@ -75,14 +96,25 @@ int fk_diff_init(fk_diff *d, int order);
 /* R: alpha is needed at t + j h for |j| <= R. */
 int fk_diff_half_width(const fk_diff *d);
 
-/* The jet from values already evaluated: centre[j * stride] = alpha(t + j h)
+/* The jet from values already evaluated: centre[j * stride] = alpha(t_j)
  * for |j| <= R (stride lets every stencil node be a sample of a uniform
- * grid). h > 0. No evaluation of alpha. */
+ * grid), at nodes t_j = t + j h + node_error[j + R]: the rounding of the
+ * nodes, removed to first order (NULL: exact nodes). h > 0. No evaluation
+ * of alpha. err is set from this stencil's own noise sample; pool several
+ * (fk_diff_pool_noise) and call fk_diff_bound for a bound to rely on. */
 void fk_diff_apply(const fk_diff *d, const fk_vec3 *centre, long stride,
-                   double t, double h, fk_jet *out);
+                   const double *node_error, double t, double h, fk_jet *out);
 
-/* Evaluate alpha on the stencil and apply. Returns 0, or -1 if a value is
- * NaN or infinite (out is then undefined). */
+/* Set jet->err from a noise level sigma (per component), normally
+ * fk_diff_pool_noise of the jet and its neighbours. */
+void fk_diff_bound(const fk_diff *d, fk_jet *jet, fk_vec3 sigma);
+
+/* The root mean square of the jets' noise samples, per component. */
+fk_vec3 fk_diff_pool_noise(const fk_jet *jets, size_t n);
+
+/* Evaluate alpha on the stencil at t and apply, with the noise pooled over
+ * 16 stencils shifted by fractions of h (16 (2R + 1) evaluations). Returns
+ * 0, or -1 if a value is NaN or infinite (out is then undefined). */
 int fk_diff_at(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, double t,
                double h, fk_jet *out);
 
@@ -96,7 +128,7 @@ double fk_diff_scale(const fk_jet *pilot, double t);
 double fk_diff_step(const fk_diff *d, double scale);
 
 /* The step for a single point t: a pilot jet at step c_p max(1, |t|) gives
- * L, then c_p L. Two stencil evaluations. Returns NaN if alpha is not
+ * L, then c_p L. One stencil evaluation. Returns NaN if alpha is not
  * finite on the pilot stencil. */
 double fk_diff_auto_step(const fk_diff *d, fk_alpha_fn alpha, const void *ctx,
                          double t);

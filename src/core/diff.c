@@ -6,27 +6,23 @@
 #include "frenetkit/fornberg.h"
 #include "frenetkit/vec3.h"
 
-/* u: the relative rounding of one evaluated value, alpha to about an ulp
- * (cos, sin and the products of the catalog are within 1 ulp) plus the
- * rounding of the weighted sums: 2 eps. */
-#define FK_DIFF_U (2.0 * DBL_EPSILON)
+/* K: the rounding bound is K standard deviations of the measured noise.
+ * A weighted sum of bounded rounding errors cannot exceed sum|w| / rms(w)
+ * ~ 3.6 of its own standard deviations (uniform errors, third derivative
+ * of order 8); 6 leaves room for the pooled estimate to be 40% low, a
+ * 4.5-sigma event for 64 samples. Checked on 10^5 samples of each catalog
+ * curve at every order (tests/unit/test_diff.c). */
+#define NOISE_K 6.0
 
-/* A node t + j h is rounded by at most half an ulp, eps/2 |t + j h|,
- * which moves alpha by |alpha'| eps/2 |t + j h|: with u = 2 eps that is
- * u/4 of |alpha'| |t + j h|. */
-#define NODE_ROUNDING 0.25
+/* Probes for a single point (fk_diff_at): stencils shifted by a fraction
+ * of h, whose rounding differs while the truncation does not. */
+#define PROBES 16
 
 /* c_p: step = c_p L. Measured as the step minimising the larger of the
  * relative curvature and torsion errors on the circular helix (L = 1),
  * checked on the twisted cubic and Viviani's curve (see the README's
  * accuracy table and tests/unit/test_diff.c). Index p / 2 - 1. */
 static const double step_constant[4] = {1.0e-3, 1.0e-2, 3.2e-2, 5.6e-2};
-
-static fk_vec3 vabs(fk_vec3 v) { return (fk_vec3){fabs(v.x), fabs(v.y), fabs(v.z)}; }
-static fk_vec3 vmax(fk_vec3 a, fk_vec3 b) {
-  /* not fmax(): a libm call in the hot loop; NaN cannot reach here */
-  return (fk_vec3){a.x > b.x ? a.x : b.x, a.y > b.y ? a.y : b.y, a.z > b.z ? a.z : b.z};
-}
 
 static int half_width_of(int deriv, int order) {
   return deriv == 3 ? order / 2 + 1 : order / 2;
@@ -36,33 +32,76 @@ int fk_diff_init(fk_diff *d, int order) {
   if (order != 2 && order != 4 && order != 6 && order != 8) return -1;
   fk_diff tmp = {.order = order, .half_width = order / 2 + 2};
   const int R = tmp.half_width;
-  for (int m = 1; m <= 3; m++)
+  for (int m = 1; m <= 3; m++) {
     for (int k = 0; k < 2; k++) {
       int r = half_width_of(m, order + 2 * k);
       double w[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
       if (fk_central_weights(m, r, w) != 0) return -1;
-      double s = 0.0;
-      for (int j = -r; j <= r; j++) {
-        tmp.w[m - 1][k][j + R] = w[j + r];
-        s += fabs(w[j + r]);
-      }
-      tmp.wsum[m - 1][k] = s;
+      for (int j = -r; j <= r; j++) tmp.w[m - 1][k][j + R] = w[j + r];
     }
+    double s2 = 0, d2 = 0;
+    for (int j = 0; j <= 2 * R; j++) {
+      double wp = tmp.w[m - 1][0][j], wq = tmp.w[m - 1][1][j];
+      s2 += wp * wp;
+      d2 += (wp - wq) * (wp - wq);
+    }
+    tmp.noise_gain[m - 1] = sqrt(s2) + 2.0 * sqrt(d2);
+  }
+  /* The 2R-th difference: (-1)^j C(2R, R + j), j = -R..R. */
+  double b2 = 0, c = 1;
+  for (int j = 0; j <= 2 * R; j++) {
+    tmp.probe[j] = (j % 2 ? -c : c);
+    b2 += c * c;
+    c = c * (2 * R - j) / (j + 1);
+  }
+  tmp.probe_norm = sqrt(b2);
   *d = tmp;
   return 0;
 }
 
 int fk_diff_half_width(const fk_diff *d) { return d->half_width; }
 
+/* The nodes are t + j h rounded: alpha was evaluated at t + j h + e_j, and
+ * e_j (half an ulp of t, pseudo-random in j but not independent: on some
+ * stencils it has the shape of j^3 and passes through every difference as a
+ * fake third derivative, invisible to the noise probe) moves the values by
+ * alpha'(t + j h) e_j. Remove that to first order: with alpha'(t + j h) ~
+ * D1 + D2 j h, subtract sum_j w_j e_j (D1 + D2 j h) from each unscaled sum
+ * (and from the probe). What is left is O((j h)^2 |alpha^(3)| e_j), ~1e-5
+ * of the effect. */
+static void remove_node_error(const fk_diff *d, const double *e, double h,
+                              double a[3][2][3], double nu[3]) {
+  const int R = d->half_width;
+  const double D1[3] = {a[0][0][0] / h, a[0][0][1] / h, a[0][0][2] / h};
+  const double D2[3] = {a[1][0][0] / (h * h), a[1][0][1] / (h * h), a[1][0][2] / (h * h)};
+  double we[3][2][2] = {{{0}}}, be[2] = {0}; /* sums of w e and w e j h */
+  for (int j = -R; j <= R; j++) {
+    const double ej = e[j + R], ejh = ej * j * h;
+    for (int m = 0; m < 3; m++)
+      for (int k = 0; k < 2; k++) {
+        we[m][k][0] += d->w[m][k][j + R] * ej;
+        we[m][k][1] += d->w[m][k][j + R] * ejh;
+      }
+    be[0] += d->probe[j + R] * ej;
+    be[1] += d->probe[j + R] * ejh;
+  }
+  for (int c = 0; c < 3; c++) {
+    for (int m = 0; m < 3; m++)
+      for (int k = 0; k < 2; k++) a[m][k][c] -= we[m][k][0] * D1[c] + we[m][k][1] * D2[c];
+    nu[c] -= be[0] * D1[c] + be[1] * D2[c];
+  }
+}
+
 void fk_diff_apply(const fk_diff *d, const fk_vec3 *centre, long stride,
-                   double t, double h, fk_jet *out) {
+                   const double *node_error, double t, double h, fk_jet *out) {
   const int R = d->half_width;
   /* One pass over the symmetric pairs: odd derivatives need only the
-   * differences f(t + jh) - f(t - jh), even ones the sums, which halves
-   * the multiplications; all six (derivative, order) results at once. */
+   * differences f(t + jh) - f(t - jh), even ones (and the noise probe) the
+   * sums, which halves the multiplications; all at once. */
   const fk_vec3 f0 = centre[0];
-  fk_vec3 big = vabs(f0);
   double a[3][2][3]; /* [derivative][order][component], unscaled */
+  const double b0 = d->probe[R];
+  double nu[3] = {b0 * f0.x, b0 * f0.y, b0 * f0.z};
   for (int k = 0; k < 2; k++) {
     const double w0 = d->w[1][k][R];
     a[0][k][0] = a[0][k][1] = a[0][k][2] = 0.0;
@@ -75,7 +114,8 @@ void fk_diff_apply(const fk_diff *d, const fk_vec3 *centre, long stride,
     const fk_vec3 p = centre[j * stride], m = centre[-j * stride];
     const double s[3] = {p.x + m.x, p.y + m.y, p.z + m.z};
     const double q[3] = {p.x - m.x, p.y - m.y, p.z - m.z};
-    big = vmax(big, vmax(vabs(p), vabs(m)));
+    const double bj = d->probe[R + j];
+    for (int c = 0; c < 3; c++) nu[c] += bj * s[c];
     for (int k = 0; k < 2; k++) {
       const double w1 = d->w[0][k][R + j], w2 = d->w[1][k][R + j],
                    w3 = d->w[2][k][R + j];
@@ -87,39 +127,71 @@ void fk_diff_apply(const fk_diff *d, const fk_vec3 *centre, long stride,
     }
   }
 
+  if (node_error) remove_node_error(d, node_error, h, a, nu);
+
   out->t = t;
   out->h = h;
   out->d[0] = f0;
-  out->err[0] = fk_vec3_scale(vabs(f0), FK_DIFF_U);
-  /* F, per component: the values on the stencil plus the rounding of the
-   * nodes t + j h, which moves alpha by up to |alpha'| eps/2 |t + j h|. */
-  const double reach = fabs(t) + R * h, inv_h = 1.0 / h;
-  const fk_vec3 D1 = {a[0][0][0], a[0][0][1], a[0][0][2]};
-  const fk_vec3 F = fk_vec3_add(big, fk_vec3_scale(vabs(D1), NODE_ROUNDING * reach * inv_h));
+  /* One sample of the rounding noise of the values, per component. */
+  const double nb = d->probe_norm;
+  out->noise = (fk_vec3){fabs(nu[0]) / nb, fabs(nu[1]) / nb, fabs(nu[2]) / nb};
   double scale = 1.0;
   for (int m = 1; m <= 3; m++) {
-    scale *= inv_h;
+    scale *= 1.0 / h;
     const double *p = a[m - 1][0], *q = a[m - 1][1];
-    /* 2 |D_p - D_q| + 3 R_p + 2 R_q: see diff.h */
-    const double round = FK_DIFF_U * (3.0 * d->wsum[m - 1][0] + 2.0 * d->wsum[m - 1][1]) * scale;
-    const double dif = 2.0 * scale;
     out->d[m] = (fk_vec3){p[0] * scale, p[1] * scale, p[2] * scale};
-    out->err[m] = (fk_vec3){fabs(p[0] - q[0]) * dif + F.x * round,
-                            fabs(p[1] - q[1]) * dif + F.y * round,
-                            fabs(p[2] - q[2]) * dif + F.z * round};
+    out->trunc[m] = (fk_vec3){2 * scale * fabs(p[0] - q[0]), 2 * scale * fabs(p[1] - q[1]),
+                              2 * scale * fabs(p[2] - q[2])};
   }
+  fk_diff_bound(d, out, out->noise);
+}
+
+void fk_diff_bound(const fk_diff *d, fk_jet *jet, fk_vec3 sigma) {
+  double hm = 1.0;
+  jet->err[0] = fk_vec3_scale(sigma, NOISE_K);
+  for (int m = 1; m <= 3; m++) {
+    hm *= jet->h;
+    jet->err[m] = fk_vec3_add(jet->trunc[m],
+                              fk_vec3_scale(sigma, NOISE_K * d->noise_gain[m - 1] / hm));
+  }
+}
+
+fk_vec3 fk_diff_pool_noise(const fk_jet *jets, size_t n) {
+  fk_vec3 s = {0, 0, 0};
+  for (size_t i = 0; i < n; i++) {
+    s.x += jets[i].noise.x * jets[i].noise.x;
+    s.y += jets[i].noise.y * jets[i].noise.y;
+    s.z += jets[i].noise.z * jets[i].noise.z;
+  }
+  return n ? (fk_vec3){sqrt(s.x / (double)n), sqrt(s.y / (double)n), sqrt(s.z / (double)n)}
+           : s;
+}
+
+/* The stencil at t alone: the jet with its own single noise sample. */
+static int stencil_at(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, double t,
+                      double h, fk_jet *out) {
+  fk_vec3 f[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
+  double e[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
+  const int R = d->half_width;
+  for (int j = -R; j <= R; j++) {
+    const double node = t + j * h;
+    e[j + R] = (node - t) - j * h; /* node - t is exact (Sterbenz) */
+    f[j + R] = alpha(node, ctx);
+    if (!isfinite(f[j + R].x) || !isfinite(f[j + R].y) || !isfinite(f[j + R].z))
+      return -1;
+  }
+  fk_diff_apply(d, f + R, 1, e, t, h, out);
+  return 0;
 }
 
 int fk_diff_at(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, double t,
                double h, fk_jet *out) {
-  fk_vec3 f[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
-  const int R = d->half_width;
-  for (int j = -R; j <= R; j++) {
-    f[j + R] = alpha(t + j * h, ctx);
-    if (!isfinite(f[j + R].x) || !isfinite(f[j + R].y) || !isfinite(f[j + R].z))
-      return -1;
-  }
-  fk_diff_apply(d, f + R, 1, t, h, out);
+  fk_jet probe[PROBES];
+  if (stencil_at(d, alpha, ctx, t, h, &probe[0]) != 0) return -1;
+  for (int s = 1; s < PROBES; s++) /* shifts of h/(2 PROBES): fresh rounding */
+    if (stencil_at(d, alpha, ctx, t + h * s / (2.0 * PROBES), h, &probe[s]) != 0) return -1;
+  *out = probe[0];
+  fk_diff_bound(d, out, fk_diff_pool_noise(probe, PROBES));
   return 0;
 }
 
@@ -143,6 +215,6 @@ double fk_diff_auto_step(const fk_diff *d, fk_alpha_fn alpha, const void *ctx,
                          double t) {
   fk_jet pilot;
   double s = fabs(t) > 1.0 ? fabs(t) : 1.0;
-  if (fk_diff_at(d, alpha, ctx, t, fk_diff_step(d, s), &pilot) != 0) return NAN;
+  if (stencil_at(d, alpha, ctx, t, fk_diff_step(d, s), &pilot) != 0) return NAN;
   return fk_diff_step(d, fk_diff_scale(&pilot, t));
 }

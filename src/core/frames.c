@@ -172,6 +172,52 @@ static fk_status not_finite(chunk *c, double t) {
   return FK_ENONFINITE;
 }
 
+/* Jets are finished in blocks of consecutive samples: the rounding noise
+ * of the values is pooled over the block (fk_diff_pool_noise), which is
+ * what makes the error bars both safe and tight (diff.h). 64 samples give
+ * the pooled level to ~10%; a short last block is pooled with the one
+ * before it. */
+#define BLOCK 64
+typedef struct block {
+  chunk *c;
+  long i0; /* sample of jets[0] */
+  int n;
+  fk_jet jets[BLOCK];
+  fk_vec3 prev_sq; /* sum of squared noise of the previous block */
+  int prev_n;
+  fk_quat last_q;
+  int have_last;
+} block;
+
+static void block_flush(block *b) {
+  fk_vec3 sq = {0, 0, 0};
+  for (int j = 0; j < b->n; j++) {
+    const fk_vec3 v = b->jets[j].noise;
+    sq = (fk_vec3){sq.x + v.x * v.x, sq.y + v.y * v.y, sq.z + v.z * v.z};
+  }
+  fk_vec3 all = sq;
+  int count = b->n;
+  if (b->n < BLOCK / 2 && b->prev_n) {
+    all = (fk_vec3){sq.x + b->prev_sq.x, sq.y + b->prev_sq.y, sq.z + b->prev_sq.z};
+    count += b->prev_n;
+  }
+  const fk_vec3 noise = {sqrt(all.x / count), sqrt(all.y / count), sqrt(all.z / count)};
+  for (int j = 0; j < b->n; j++) {
+    fk_diff_bound(b->c->d, &b->jets[j], noise);
+    store(b->c, b->i0 + j, &b->jets[j], &b->last_q, &b->have_last);
+  }
+  b->prev_sq = sq;
+  b->prev_n = b->n;
+  b->i0 += b->n;
+  b->n = 0;
+}
+
+/* The slot for the next sample's jet, finishing the block when full. */
+static fk_jet *block_next(block *b) {
+  if (b->n == BLOCK) block_flush(b);
+  return &b->jets[b->n++];
+}
+
 /* Grid mode: alpha once per sample, kept in a ring of the 2 R k + 1 samples
  * that the current stencil spans (a few MB even at 10^7 samples), so the
  * stencils are samples and no evaluation is repeated. */
@@ -191,8 +237,7 @@ static fk_status sweep_grid(chunk *c) {
   long pos[2 * FK_DIFF_MAX_HALF_WIDTH + 1]; /* slot of node j, j = -R..R */
   for (long j = 0; j <= 2 * R; j++) pos[j] = j * k;
   long newest = W - 1;
-  fk_quat last_q = {1, 0, 0, 0};
-  int have_last = 0;
+  block b = {.c = c, .i0 = c->i0};
   for (long i = c->i0; i < c->i1 && st == FK_OK; i++) {
     double tn = sample_t(c->t0, c->t1, n, i + R * k);
     ring[newest] = c->alpha(tn, c->ctx);
@@ -202,32 +247,51 @@ static fk_status sweep_grid(chunk *c) {
     }
     newest = newest + 1 == W ? 0 : newest + 1;
     fk_vec3 f[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
+    double e[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
+    const double t = sample_t(c->t0, c->t1, n, i), h = c->out->step;
     for (long j = 0; j <= 2 * R; j++) {
       f[j] = ring[pos[j]];
       pos[j] = pos[j] + 1 == W ? 0 : pos[j] + 1;
+      /* the sample's offset from the ideal node t + (j - R) h */
+      e[j] = (sample_t(c->t0, c->t1, n, i + (j - R) * k) - t) - (double)(j - R) * h;
     }
-    fk_jet jet;
-    fk_diff_apply(d, f + R, 1, sample_t(c->t0, c->t1, n, i), c->out->step, &jet);
-    store(c, i, &jet, &last_q, &have_last);
+    fk_diff_apply(d, f + R, 1, e, t, h, block_next(&b));
   }
+  if (st == FK_OK) block_flush(&b);
   free(ring);
   return st;
 }
 
-/* Direct and per-sample modes: alpha evaluated on each stencil. */
+/* Direct and per-sample modes: alpha evaluated on each stencil. Where the
+ * step changes from sample to sample, so may the size of the values, and
+ * the noise is pooled at each sample over shifted stencils (fk_diff_at);
+ * likewise when there are too few samples to pool. */
 static fk_status sweep_direct(chunk *c) {
-  const long n = (long)c->out->n;
-  fk_quat last_q = {1, 0, 0, 0};
-  int have_last = 0;
+  const long n = (long)c->out->n, R = fk_diff_half_width(c->d);
+  const int local = c->out->step_mode == FK_STEP_PER_SAMPLE || n < BLOCK;
+  block b = {.c = c, .i0 = c->i0};
   for (long i = c->i0; i < c->i1; i++) {
     double t = sample_t(c->t0, c->t1, n, i);
     double h = c->out->step_mode == FK_STEP_PER_SAMPLE
                    ? fk_diff_auto_step(c->d, c->alpha, c->ctx, t) : c->out->step;
-    fk_jet jet;
-    if (isnan(h) || fk_diff_at(c->d, c->alpha, c->ctx, t, h, &jet) != 0)
-      return not_finite(c, t);
-    store(c, i, &jet, &last_q, &have_last);
+    if (isnan(h)) return not_finite(c, t);
+    if (local) {
+      fk_jet jet;
+      if (fk_diff_at(c->d, c->alpha, c->ctx, t, h, &jet) != 0) return not_finite(c, t);
+      store(c, i, &jet, &b.last_q, &b.have_last);
+      continue;
+    }
+    fk_vec3 f[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
+    double e[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
+    for (long j = -R; j <= R; j++) {
+      const double node = t + (double)j * h;
+      e[j + R] = (node - t) - (double)j * h;
+      f[j + R] = c->alpha(node, c->ctx);
+      if (!finite3(f[j + R])) return not_finite(c, node);
+    }
+    fk_diff_apply(c->d, f + R, 1, e, t, h, block_next(&b));
   }
+  block_flush(&b);
   return FK_OK;
 }
 

@@ -68,6 +68,43 @@ static void cubic_truth(double t, double *k, double *tau) {
   *k = 2 * sqrt(q) / pow(1 + 4 * t * t + 9 * t * t * t * t, 1.5);
   *tau = 3 / q;
 }
+/* Viviani a = 1 from its derivatives (-sin t, cos t, cos(t/2)), (-cos t,
+ * -sin t, -sin(t/2)/2), (sin t, -cos t, -cos(t/2)/4). */
+static void viviani_truth(double t, double *k, double *tau) {
+  fk_vec3 d1 = {-sin(t), cos(t), cos(t / 2)}, d2 = {-cos(t), -sin(t), -sin(t / 2) / 2},
+          d3 = {sin(t), -cos(t), -cos(t / 2) / 4};
+  fk_vec3 c = fk_vec3_cross(d1, d2);
+  double v = fk_vec3_norm(d1), cc = fk_vec3_dot(c, c);
+  *k = sqrt(cc) / (v * v * v);
+  *tau = fk_vec3_dot(c, d3) / cc;
+}
+
+/* Honesty at scale: 10^5 samples of each curve at every order, no sample's
+ * true error above its bar (the noise-based bound of diff.h is a
+ * 6-sigma bound: a violation here would show it too small). */
+static void test_honest_everywhere(void) {
+  struct { const char *name; double t0, t1; void (*truth)(double, double *, double *); } c[] = {
+      {"helix", 0, 2 * FK_PI, helix_truth}, {"twisted_cubic", -3, 3, cubic_truth},
+      {"viviani", 0, 4 * FK_PI, viviani_truth}};
+  for (int order = 2; order <= 8; order += 2)
+    for (int k = 0; k < 3; k++) {
+      const fk_curve *cv = fk_catalog_find(c[k].name);
+      double p[FK_CURVE_MAX_PARAMS];
+      fk_curve_default_params(cv, p);
+      fk_frames f;
+      CHECK(fk_frames_compute(cv->alpha, p, c[k].t0, c[k].t1, 100000, order, &f, NULL) == FK_OK);
+      size_t bad = 0;
+      for (size_t i = 0; i < f.n; i++) {
+        double kap, tau;
+        c[k].truth(f.t[i], &kap, &tau);
+        bad += !(fabs(f.curvature[i] - kap) <= f.curvature_error[i]);
+        bad += !(fabs(f.torsion[i] - tau) <= f.torsion_error[i]);
+      }
+      if (bad) printf("order %d %s: %zu samples outside their bars\n", order, c[k].name, bad);
+      CHECK(bad == 0);
+      fk_frames_free(&f);
+    }
+}
 
 /* The frame at every regular sample is in SO(3) to 1e-12 (issue's bound;
  * the computation is orthonormal to a few eps). */
@@ -221,5 +258,6 @@ int main(void) {
   test_degenerate();
   test_arclength();
   test_bad_arguments();
+  test_honest_everywhere();
   return fk_check_failures();
 }
