@@ -225,35 +225,39 @@ static fk_status sweep_grid(chunk *c) {
   const fk_diff *d = c->d;
   const long R = fk_diff_half_width(d), k = (long)c->out->grid_stride;
   const long n = (long)c->out->n, W = 2 * R * k + 1;
-  fk_vec3 *ring = malloc((size_t)W * sizeof *ring);
+  const double h = c->out->step;
+  typedef struct node { fk_vec3 f; double t; } node;
+  node *ring = malloc((size_t)W * sizeof *ring);
   if (!ring) return FK_ENOMEM;
   fk_status st = FK_OK;
   /* Ring slot of sample s: (s - i0 + R k) mod W. */
   for (long s = c->i0 - R * k; s < c->i0 + R * k && st == FK_OK; s++) {
-    double t = sample_t(c->t0, c->t1, n, s);
-    ring[s - c->i0 + R * k] = c->alpha(t, c->ctx);
-    if (!finite3(ring[s - c->i0 + R * k])) st = not_finite(c, t);
+    node *x = &ring[s - c->i0 + R * k];
+    x->t = sample_t(c->t0, c->t1, n, s);
+    x->f = c->alpha(x->t, c->ctx);
+    if (!finite3(x->f)) st = not_finite(c, x->t);
   }
   long pos[2 * FK_DIFF_MAX_HALF_WIDTH + 1]; /* slot of node j, j = -R..R */
   for (long j = 0; j <= 2 * R; j++) pos[j] = j * k;
   long newest = W - 1;
   block b = {.c = c, .i0 = c->i0};
   for (long i = c->i0; i < c->i1 && st == FK_OK; i++) {
-    double tn = sample_t(c->t0, c->t1, n, i + R * k);
-    ring[newest] = c->alpha(tn, c->ctx);
-    if (!finite3(ring[newest])) {
-      st = not_finite(c, tn);
+    node *x = &ring[newest];
+    x->t = sample_t(c->t0, c->t1, n, i + R * k);
+    x->f = c->alpha(x->t, c->ctx);
+    if (!finite3(x->f)) {
+      st = not_finite(c, x->t);
       break;
     }
     newest = newest + 1 == W ? 0 : newest + 1;
     fk_vec3 f[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
     double e[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
-    const double t = sample_t(c->t0, c->t1, n, i), h = c->out->step;
+    const double t = ring[pos[R]].t;
     for (long j = 0; j <= 2 * R; j++) {
-      f[j] = ring[pos[j]];
-      pos[j] = pos[j] + 1 == W ? 0 : pos[j] + 1;
+      f[j] = ring[pos[j]].f;
       /* the sample's offset from the ideal node t + (j - R) h */
-      e[j] = (sample_t(c->t0, c->t1, n, i + (j - R) * k) - t) - (double)(j - R) * h;
+      e[j] = (ring[pos[j]].t - t) - (double)(j - R) * h;
+      pos[j] = pos[j] + 1 == W ? 0 : pos[j] + 1;
     }
     fk_diff_apply(d, f + R, 1, e, t, h, block_next(&b));
   }
