@@ -53,6 +53,11 @@ target_include_directories(frenetkit PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(frenetkit PRIVATE ${FK_WARNINGS})
 target_link_libraries(frenetkit PUBLIC m)
+# With LTO, keep ordinary object code in the archive too, so programs built
+# without LTO (or by another compiler) can link the installed library.
+if(CMAKE_INTERPROCEDURAL_OPTIMIZATION AND CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(frenetkit PRIVATE -ffat-lto-objects)
+endif()
 # PIC even when static, so the archive can go into a shared object (the VTK
 # adapter, a ParaView plugin, a Python extension).
 set_target_properties(frenetkit PROPERTIES
@@ -78,15 +83,15 @@ install(TARGETS frenetkit EXPORT frenetkitTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The adapter's headers stay out: its library is not exported.
 install(DIRECTORY include/frenetkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-  FILES_MATCHING PATTERN "*.h"
-  PATTERN "vtk_writer.h" EXCLUDE PATTERN "frames_vtp.h" EXCLUDE)
+  FILES_MATCHING PATTERN "*.h")
+# The VTK adapter: its own export set, loaded by the package config only
+# when VTK can be found, so users of the core never need VTK.
 if(TARGET frenetkit_vtk)
-  get_target_property(fk_vtk_type frenetkit_vtk TYPE)
-  if(fk_vtk_type STREQUAL "SHARED_LIBRARY")
-    install(TARGETS frenetkit_vtk LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  endif()
+  install(TARGETS frenetkit_vtk EXPORT frenetkitVtkTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT frenetkitVtkTargets NAMESPACE frenetkit:: DESTINATION ${FK_CMAKEDIR})
 endif()
 if(TARGET frenetkit_cli)
   install(TARGETS frenetkit_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,6 +6,8 @@ BUILD_TYPE ?= RelWithDebInfo
 JOBS       ?= 2
 PREFIX     ?= /usr/local
 BENCH      ?= $(BUILD)/frenetkit_bench
+ACCURACY   ?= $(BUILD)/frenetkit_accuracy
+PVBATCH    ?= xvfb-run -a -s '-screen 0 1024x768x24 -noreset' pvbatch
 CMAKE      ?= cmake
 CTEST      ?= ctest
 
@@ -15,7 +17,7 @@ SAN_ENV := ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_st
            UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
            LSAN_OPTIONS=suppressions=$(CURDIR)/cmake/lsan.supp:print_suppressions=0
 
-.PHONY: all deps configure build demo test test-plain test-asan bench install clean
+.PHONY: all deps configure build demo test test-plain test-asan bench pictures install clean
 all: build
 
 deps:
@@ -46,8 +48,16 @@ test-asan: deps
 	cd $(ASAN_BUILD) && $(SAN_ENV) $(CTEST) --output-on-failure -j$(JOBS)
 
 bench: build
-	@test -x $(BENCH) || { echo "bench: no $(BENCH); is the bench target built?" >&2; exit 1; }
-	$(BENCH)
+	$(ACCURACY)
+	$(BENCH) $(BUILD)/frenetkit
+
+# The README's pictures (docs/*.png) from fresh analyses.
+pictures: build
+	@mkdir -p $(BUILD)/pictures
+	$(BUILD)/frenetkit analyze helix -o $(BUILD)/pictures --tube-radius 0.05 >/dev/null
+	$(BUILD)/frenetkit analyze viviani -o $(BUILD)/pictures --tube-radius 0.05 >/dev/null
+	$(BUILD)/frenetkit analyze twisted_cubic -o $(BUILD)/pictures --tube-radius 0.15 >/dev/null
+	$(PVBATCH) docs/render_pictures.py $(BUILD)/pictures docs helix twisted_cubic viviani
 
 install: build
 	$(CMAKE) --install $(BUILD) --prefix $(PREFIX)

@@ -11,3 +11,25 @@ foreach(group usage list bad_input no_partial_output analyze_helix
     COMMAND ${FK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py
             $<TARGET_FILE:frenetkit_cli> ${group})
 endforeach()
+
+# valgrind-clean: no invalid access, no uninitialised read, no leak, on a
+# successful run and on a refused one (not under the sanitizers, which
+# cannot share a process with valgrind).
+find_program(FK_VALGRIND valgrind)
+if(FK_VALGRIND AND NOT FK_SANITIZE)
+  foreach(case "helix;0" "line;1")
+    list(GET case 0 curve)
+    list(GET case 1 status)
+    add_test(NAME cli.valgrind_${curve}
+      COMMAND ${FK_VALGRIND} --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite
+              -q $<TARGET_FILE:frenetkit_cli> analyze ${curve} -n 300
+              -o ${CMAKE_CURRENT_BINARY_DIR}/valgrind_out)
+    # exit 99 means valgrind found an error; the CLI's own status must match
+    if(status EQUAL 0)
+      set_tests_properties(cli.valgrind_${curve} PROPERTIES TIMEOUT 300)
+    else()
+      set_tests_properties(cli.valgrind_${curve} PROPERTIES WILL_FAIL TRUE TIMEOUT 300
+        FAIL_REGULAR_EXPRESSION "==[0-9]+== [A-Z]")
+    endif()
+  endforeach()
+endif()

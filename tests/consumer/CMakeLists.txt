@@ -38,3 +38,19 @@ add_test(NAME consumer.pkgconfig
 set_tests_properties(consumer.find_package consumer.pkgconfig PROPERTIES
   FIXTURES_REQUIRED fk_installed LABELS consumer)
 set_tests_properties(consumer.install PROPERTIES LABELS consumer)
+
+# The VTK adapter, installed and found the same way (not in sanitized
+# builds: VTK's libraries are not built with the sanitizers).
+if(TARGET frenetkit_vtk AND NOT FK_SANITIZE)
+  add_test(NAME consumer.find_package_vtk
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/example_vtk
+            ${CMAKE_CURRENT_BINARY_DIR}/find_package_vtk
+            --build-generator ${CMAKE_GENERATOR}
+            --build-project frenetkit_consumer_vtk
+            --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=$<CONFIG>
+                            -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
+                            -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+            --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
+  set_tests_properties(consumer.find_package_vtk PROPERTIES
+    FIXTURES_REQUIRED fk_installed LABELS consumer)
+endif()
