@@ -70,8 +70,10 @@ typedef struct fk_diff {
   /* w[m-1][k][j + R]: derivative m, order p + 2k, node j (zero-padded) */
   double w[3][2][2 * FK_DIFF_MAX_HALF_WIDTH + 1];
   double noise_gain[3]; /* ||w_p|| + 2 ||w_p - w_q|| per derivative */
-  double probe[2 * FK_DIFF_MAX_HALF_WIDTH + 1]; /* the 2R-th difference */
-  double probe_norm;                            /* ||probe|| */
+  double probe_norm;    /* ||the 2R-th difference's coefficients|| */
+  /* pack[j]: for node j >= 0, w of (m, order) = (1,p) (1,q) (2,p) (2,q)
+   * (3,p) (3,q), then the 2R-th difference's coefficient */
+  double pack[FK_DIFF_MAX_HALF_WIDTH + 1][7];
 } fk_diff;
 
 /* A jet: alpha and its first three derivatives at t, with error bounds
@@ -100,8 +102,8 @@ int fk_diff_half_width(const fk_diff *d);
  * for |j| <= R (stride lets every stencil node be a sample of a uniform
  * grid), at nodes t_j = t + j h + node_error[j + R]: the rounding of the
  * nodes, removed to first order (NULL: exact nodes). h > 0. No evaluation
- * of alpha. err is set from this stencil's own noise sample; pool several
- * (fk_diff_pool_noise) and call fk_diff_bound for a bound to rely on. */
+ * of alpha. err is NOT set: pool the noise of several jets
+ * (fk_diff_pool_noise), or of this one alone, and call fk_diff_bound. */
 void fk_diff_apply(const fk_diff *d, const fk_vec3 *centre, long stride,
                    const double *node_error, double t, double h, fk_jet *out);
 

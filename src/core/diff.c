@@ -48,13 +48,18 @@ int fk_diff_init(fk_diff *d, int order) {
     tmp.noise_gain[m - 1] = sqrt(s2) + 2.0 * sqrt(d2);
   }
   /* The 2R-th difference: (-1)^j C(2R, R + j), j = -R..R. */
-  double b2 = 0, c = 1;
+  double b2 = 0, c = 1, probe[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
   for (int j = 0; j <= 2 * R; j++) {
-    tmp.probe[j] = (j % 2 ? -c : c);
+    probe[j] = (j % 2 ? -c : c);
     b2 += c * c;
     c = c * (2 * R - j) / (j + 1);
   }
   tmp.probe_norm = sqrt(b2);
+  for (int j = 0; j <= R; j++) { /* the hot loop's layout: node j >= 0 */
+    for (int m = 0; m < 3; m++)
+      for (int k = 0; k < 2; k++) tmp.pack[j][2 * m + k] = tmp.w[m][k][R + j];
+    tmp.pack[j][6] = probe[R + j];
+  }
   *d = tmp;
   return 0;
 }
@@ -68,27 +73,36 @@ int fk_diff_half_width(const fk_diff *d) { return d->half_width; }
  * alpha'(t + j h) e_j. Remove that to first order: with alpha'(t + j h) ~
  * D1 + D2 j h, subtract sum_j w_j e_j (D1 + D2 j h) from each unscaled sum
  * (and from the probe). What is left is O((j h)^2 |alpha^(3)| e_j), ~1e-5
- * of the effect. */
+ * of the effect. The weights' symmetry halves the sums: with e+_j = e_j +
+ * e_-j and e-_j = e_j - e_-j (j >= 1), an odd stencil has sum w e =
+ * sum w_j e-_j and sum w e j = sum w_j j e+_j, an even one the reverse (plus
+ * its centre). a[m][k] are the unscaled sums of derivative m + 1, order
+ * p + 2k, per component. */
 static void remove_node_error(const fk_diff *d, const double *e, double h,
-                              double a[3][2][3], double nu[3]) {
+                              double *a[3][2], double nu[3]) {
   const int R = d->half_width;
-  const double D1[3] = {a[0][0][0] / h, a[0][0][1] / h, a[0][0][2] / h};
-  const double D2[3] = {a[1][0][0] / (h * h), a[1][0][1] / (h * h), a[1][0][2] / (h * h)};
-  double we[3][2][2] = {{{0}}}, be[2] = {0}; /* sums of w e and w e j h */
-  for (int j = -R; j <= R; j++) {
-    const double ej = e[j + R], ejh = ej * j * h;
-    for (int m = 0; m < 3; m++)
-      for (int k = 0; k < 2; k++) {
-        we[m][k][0] += d->w[m][k][j + R] * ej;
-        we[m][k][1] += d->w[m][k][j + R] * ejh;
-      }
-    be[0] += d->probe[j + R] * ej;
-    be[1] += d->probe[j + R] * ejh;
+  /* per packed stencil (pack's order: odd, odd, even, even, odd, odd,
+   * even): sum w e and sum w e j */
+  const double *W0 = d->pack[0];
+  double s0[7] = {0, 0, W0[2] * e[R], W0[3] * e[R], 0, 0, W0[6] * e[R]};
+  double s1[7] = {0, 0, 0, 0, 0, 0, 0};
+  for (int j = 1; j <= R; j++) {
+    const double ep = e[R + j] + e[R - j], em = e[R + j] - e[R - j];
+    const double jep = j * ep, jem = j * em, *W = d->pack[j];
+    s0[0] += W[0] * em; s1[0] += W[0] * jep;
+    s0[1] += W[1] * em; s1[1] += W[1] * jep;
+    s0[2] += W[2] * ep; s1[2] += W[2] * jem;
+    s0[3] += W[3] * ep; s1[3] += W[3] * jem;
+    s0[4] += W[4] * em; s1[4] += W[4] * jep;
+    s0[5] += W[5] * em; s1[5] += W[5] * jep;
+    s0[6] += W[6] * ep; s1[6] += W[6] * jem;
   }
   for (int c = 0; c < 3; c++) {
+    const double D1 = a[0][0][c] / h, D2 = a[1][0][c] / (h * h);
     for (int m = 0; m < 3; m++)
-      for (int k = 0; k < 2; k++) a[m][k][c] -= we[m][k][0] * D1[c] + we[m][k][1] * D2[c];
-    nu[c] -= be[0] * D1[c] + be[1] * D2[c];
+      for (int k = 0; k < 2; k++)
+        a[m][k][c] -= s0[2 * m + k] * D1 + s1[2 * m + k] * h * D2;
+    nu[c] -= s0[6] * D1 + s1[6] * h * D2;
   }
 }
 
@@ -97,53 +111,48 @@ void fk_diff_apply(const fk_diff *d, const fk_vec3 *centre, long stride,
   const int R = d->half_width;
   /* One pass over the symmetric pairs: odd derivatives need only the
    * differences f(t + jh) - f(t - jh), even ones (and the noise probe) the
-   * sums, which halves the multiplications; all at once. */
+   * sums, which halves the multiplications; all seven sums at once, in
+   * scalars the compiler keeps in registers. */
   const fk_vec3 f0 = centre[0];
-  double a[3][2][3]; /* [derivative][order][component], unscaled */
-  const double b0 = d->probe[R];
-  double nu[3] = {b0 * f0.x, b0 * f0.y, b0 * f0.z};
-  for (int k = 0; k < 2; k++) {
-    const double w0 = d->w[1][k][R];
-    a[0][k][0] = a[0][k][1] = a[0][k][2] = 0.0;
-    a[2][k][0] = a[2][k][1] = a[2][k][2] = 0.0;
-    a[1][k][0] = w0 * f0.x;
-    a[1][k][1] = w0 * f0.y;
-    a[1][k][2] = w0 * f0.z;
-  }
+  const double *W0 = d->pack[0];
+  double a1p[3] = {0, 0, 0}, a1q[3] = {0, 0, 0}, a3p[3] = {0, 0, 0}, a3q[3] = {0, 0, 0};
+  double a2p[3] = {W0[2] * f0.x, W0[2] * f0.y, W0[2] * f0.z};
+  double a2q[3] = {W0[3] * f0.x, W0[3] * f0.y, W0[3] * f0.z};
+  double nu[3] = {W0[6] * f0.x, W0[6] * f0.y, W0[6] * f0.z};
   for (int j = 1; j <= R; j++) {
     const fk_vec3 p = centre[j * stride], m = centre[-j * stride];
-    const double s[3] = {p.x + m.x, p.y + m.y, p.z + m.z};
-    const double q[3] = {p.x - m.x, p.y - m.y, p.z - m.z};
-    const double bj = d->probe[R + j];
-    for (int c = 0; c < 3; c++) nu[c] += bj * s[c];
-    for (int k = 0; k < 2; k++) {
-      const double w1 = d->w[0][k][R + j], w2 = d->w[1][k][R + j],
-                   w3 = d->w[2][k][R + j];
-      for (int c = 0; c < 3; c++) {
-        a[0][k][c] += w1 * q[c];
-        a[1][k][c] += w2 * s[c];
-        a[2][k][c] += w3 * q[c];
-      }
-    }
+    const double *W = d->pack[j];
+#define FK_ACC(c, P, M)                                                        \
+  do {                                                                         \
+    const double s = P + M, q = P - M;                                         \
+    a1p[c] += W[0] * q; a1q[c] += W[1] * q;                                    \
+    a2p[c] += W[2] * s; a2q[c] += W[3] * s;                                    \
+    a3p[c] += W[4] * q; a3q[c] += W[5] * q;                                    \
+    nu[c] += W[6] * s;                                                         \
+  } while (0)
+    FK_ACC(0, p.x, m.x);
+    FK_ACC(1, p.y, m.y);
+    FK_ACC(2, p.z, m.z);
+#undef FK_ACC
   }
-
+  double *a[3][2] = {{a1p, a1q}, {a2p, a2q}, {a3p, a3q}};
   if (node_error) remove_node_error(d, node_error, h, a, nu);
 
   out->t = t;
   out->h = h;
   out->d[0] = f0;
   /* One sample of the rounding noise of the values, per component. */
-  const double nb = d->probe_norm;
-  out->noise = (fk_vec3){fabs(nu[0]) / nb, fabs(nu[1]) / nb, fabs(nu[2]) / nb};
+  const double nb = 1.0 / d->probe_norm;
+  out->noise = (fk_vec3){fabs(nu[0]) * nb, fabs(nu[1]) * nb, fabs(nu[2]) * nb};
+  const double inv_h = 1.0 / h;
   double scale = 1.0;
-  for (int m = 1; m <= 3; m++) {
-    scale *= 1.0 / h;
-    const double *p = a[m - 1][0], *q = a[m - 1][1];
-    out->d[m] = (fk_vec3){p[0] * scale, p[1] * scale, p[2] * scale};
-    out->trunc[m] = (fk_vec3){2 * scale * fabs(p[0] - q[0]), 2 * scale * fabs(p[1] - q[1]),
-                              2 * scale * fabs(p[2] - q[2])};
+  for (int m = 0; m < 3; m++) {
+    scale *= inv_h;
+    const double *p = a[m][0], *q = a[m][1];
+    out->d[m + 1] = (fk_vec3){p[0] * scale, p[1] * scale, p[2] * scale};
+    out->trunc[m + 1] = (fk_vec3){2 * scale * fabs(p[0] - q[0]), 2 * scale * fabs(p[1] - q[1]),
+                                  2 * scale * fabs(p[2] - q[2])};
   }
-  fk_diff_bound(d, out, out->noise);
 }
 
 void fk_diff_bound(const fk_diff *d, fk_jet *jet, fk_vec3 sigma) {
@@ -181,6 +190,7 @@ static int stencil_at(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, doub
       return -1;
   }
   fk_diff_apply(d, f + R, 1, e, t, h, out);
+  fk_diff_bound(d, out, out->noise);
   return 0;
 }
 

@@ -7,6 +7,13 @@
 
 static fk_vec3 vabs(fk_vec3 v) { return (fk_vec3){fabs(v.x), fabs(v.y), fabs(v.z)}; }
 
+/* |v| the quick way, falling back on the scaled fk_vec3_norm only where the
+ * squares would overflow or underflow (the result is then not normal). */
+static double norm(fk_vec3 v) {
+  double n = sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+  return isnormal(n) && n < 0x1p500 && n > 0x1p-500 ? n : fk_vec3_norm(v);
+}
+
 /* Componentwise bound on the error of a x b from bounds ea, eb on a, b:
  * |d(a_y b_z - a_z b_y)| <= ea_y |b_z| + |a_y| eb_z + ea_z |b_y| + |a_z| eb_y. */
 static fk_vec3 cross_error(fk_vec3 a, fk_vec3 ea, fk_vec3 b, fk_vec3 eb) {
@@ -22,22 +29,22 @@ int fk_frenet_from_jet(const fk_jet *jet, fk_frenet *out) {
   const fk_vec3 zero = {0, 0, 0};
   fk_frenet f = {.T = zero, .N = zero, .B = zero};
 
-  f.speed = fk_vec3_norm(d1);
+  f.speed = norm(d1);
   /* d|alpha'| <= sum |alpha'_i| e1_i / |alpha'| (and <= |e1| when 0) */
-  f.speed_error = f.speed > 0 ? fk_vec3_dot(vabs(d1), e1) / f.speed : fk_vec3_norm(e1);
+  f.speed_error = f.speed > 0 ? fk_vec3_dot(vabs(d1), e1) / f.speed : norm(e1);
   if (!(f.speed > f.speed_error)) { /* alpha' = 0 within its error: no tangent */
     f.degenerate = 1;
     *out = f;
     return 1;
   }
   const double v = f.speed;
-  fk_vec3_unit(d1, &f.T);
-  f.T_error = 2.0 * fk_vec3_norm(e1) / v;
+  f.T = fk_vec3_scale(d1, 1.0 / v);
+  f.T_error = 2.0 * norm(e1) / v;
   f.speed_rate = fk_vec3_dot(d1, d2) / v;
 
   const fk_vec3 c = fk_vec3_cross(d1, d2), ec = cross_error(d1, e1, d2, e2);
-  const double cn = fk_vec3_norm(c);
-  const double dcn = cn > 0 ? fk_vec3_dot(vabs(c), ec) / cn : fk_vec3_norm(ec);
+  const double cn = norm(c);
+  const double dcn = cn > 0 ? fk_vec3_dot(vabs(c), ec) / cn : norm(ec);
   f.curvature = cn / (v * v * v);
   f.curvature_error = dcn / (v * v * v) + 3.0 * f.curvature * f.speed_error / v;
   if (!(f.curvature > f.curvature_error)) { /* kappa = 0 within its error */
@@ -46,14 +53,13 @@ int fk_frenet_from_jet(const fk_jet *jet, fk_frenet *out) {
     return 1;
   }
 
-  fk_vec3 B;
-  fk_vec3_unit(c, &B);
+  fk_vec3 B = fk_vec3_scale(c, 1.0 / cn);
   /* B is perpendicular to T only up to rounding; remove the residue so that
    * F is orthonormal to a few eps rather than to the cancellation in c. */
   B = fk_vec3_sub(B, fk_vec3_scale(f.T, fk_vec3_dot(B, f.T)));
-  fk_vec3_unit(B, &f.B);
+  f.B = fk_vec3_scale(B, 1.0 / norm(B));
   f.N = fk_vec3_cross(f.B, f.T);
-  f.B_error = 2.0 * fk_vec3_norm(ec) / cn;
+  f.B_error = 2.0 * norm(ec) / cn;
   f.N_error = f.B_error + f.T_error;
 
   /* det = c . alpha''': d(det) <= sum |c_i| e3_i + |alpha'''_i| ec_i */
