@@ -102,6 +102,12 @@ int fk_report_write_json(const fk_report *r, const char *path) {
   return 0;
 }
 
+/* An observed rate, or a dash for the first row of each sign. */
+static void rate(FILE *out, double v) {
+  if (isnan(v)) fputs("    -", out);
+  else fprintf(out, "%5.2f", v);
+}
+
 void fk_report_print_summary(const fk_report *r, FILE *out) {
   const fk_frames *f = r->frames;
   range k = regular_range(f, f->curvature, f->curvature_error);
@@ -112,7 +118,8 @@ void fk_report_print_summary(const fk_report *r, FILE *out) {
   fprintf(out, "  curvature  %.12g .. %.12g  (error <= %.2g)\n", k.min, k.max, k.max_error);
   fprintf(out, "  torsion    %.12g .. %.12g  (error <= %.2g)\n", t.min, t.max, t.max_error);
   fprintf(out, "  SO(3) residual max %.2g\n", f->so3_residual_max);
-  if (r->closure.frame_defined)
+  if (r->closure.frame_defined &&
+      (r->curve->periodicity != FK_APERIODIC || r->closure.rotation_closed))
     fprintf(out, "  closure    frame gap %.3g, point gap (%.6g, %.6g, %.6g)\n",
             r->closure.frame_gap, r->closure.point_gap.x, r->closure.point_gap.y,
             r->closure.point_gap.z);
@@ -125,8 +132,11 @@ void fk_report_print_summary(const fk_report *r, FILE *out) {
     fputs("  limits (23.45):      t        |N - N_inf|   rate   |B - B_inf|   rate\n", out);
     for (int i = 0; i < FK_LIMIT_ROWS; i++) {
       const fk_limit_row *w = &r->limits[i];
-      fprintf(out, "    %22.0f  %11.4e  %5.2f  %11.4e  %5.2f\n", w->t, w->dN,
-              w->rate_N, w->dB, w->rate_B);
+      fprintf(out, "    %22.0f  %11.4e  ", w->t, w->dN);
+      rate(out, w->rate_N);
+      fprintf(out, "  %11.4e  ", w->dB);
+      rate(out, w->rate_B);
+      fputc('\n', out);
     }
     fprintf(out, "  closed with the limit frame: lift %s\n",
             r->loop_lift_closed ? "closes" : "ends at -q");
