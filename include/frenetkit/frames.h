@@ -34,6 +34,12 @@
  * whose scale varies, e.g. the twisted cubic over a wide range) each sample
  * gets its own step, fk_diff_auto_step. Either way the step does not depend
  * on n. alpha is evaluated outside [t0, t1] by up to R h.
+ *
+ * Threads: the samples are split into contiguous chunks, one per online
+ * processor (the environment variable FRENETKIT_THREADS, 1..64, overrides),
+ * at least 20000 samples each; alpha must then be safe to call from several
+ * threads at once (the catalog's are). The lifts of the chunks are joined
+ * afterwards, so the result does not depend on the number of threads.
  */
 #ifndef FRENETKIT_FRAMES_H
 #define FRENETKIT_FRAMES_H

@@ -2,6 +2,8 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "frenetkit/vec3.h"
+
 static int failures;
 static uint64_t rng_state;
 
@@ -42,4 +44,12 @@ static uint64_t splitmix64(void) {
 
 double fk_rng_uniform(double lo, double hi) {
   return lo + (hi - lo) * (double)(splitmix64() >> 11) * 0x1.0p-53;
+}
+
+fk_vec3 fk_rng_unit_vec(void) {
+  fk_vec3 v, u;
+  do v = fk_vec3_make(fk_rng_uniform(-1, 1), fk_rng_uniform(-1, 1), fk_rng_uniform(-1, 1));
+  while (!(fk_vec3_norm(v) > 0.1 && fk_vec3_norm(v) <= 1));
+  (void)fk_vec3_unit(v, &u);
+  return u;
 }

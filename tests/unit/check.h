@@ -6,6 +6,8 @@
 #define FK_TEST_CHECK_H
 #include <stdint.h>
 
+#include "frenetkit/types.h"
+
 int fk_check_failures(void);
 void fk_check_fail(const char *file, int line, const char *what);
 /* |got - want| <= tol, with a message naming the expression. NaN fails. */
@@ -26,4 +28,6 @@ void fk_check_rel(const char *file, int line, const char *expr, double got,
  * printed by fk_rng_seed so a failure can be replayed. */
 void fk_rng_seed(uint64_t seed);
 double fk_rng_uniform(double lo, double hi);
+/* A unit vector, uniform in direction (rejection from the cube). */
+fk_vec3 fk_rng_unit_vec(void);
 #endif

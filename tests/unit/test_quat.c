@@ -29,14 +29,6 @@ static fk_quat rand_unit_quat(void) {
   return q;
 }
 
-static fk_vec3 rand_unit_vec(void) {
-  fk_vec3 v, u;
-  do v = fk_vec3_make(fk_rng_uniform(-1, 1), fk_rng_uniform(-1, 1),
-                      fk_rng_uniform(-1, 1));
-  while (!(fk_vec3_norm(v) > 0.1 && fk_vec3_norm(v) <= 1));
-  (void)fk_vec3_unit(v, &u);
-  return u;
-}
 
 static double qdiff(fk_quat p, fk_quat q) { /* max component difference */
   double d = fabs(p.a - q.a), t;
@@ -415,8 +407,8 @@ static void test_corollary_23_13(void) {
       v1 = fk_vec3_make(1, 0, 0);
       v2 = fk_vec3_make(0, 1, 0);
     } else {
-      v1 = rand_unit_vec();
-      (void)fk_vec3_unit(fk_vec3_cross(v1, rand_unit_vec()), &v2);
+      v1 = fk_rng_unit_vec();
+      (void)fk_vec3_unit(fk_vec3_cross(v1, fk_rng_unit_vec()), &v2);
     }
     q12 = fk_quat_mul(fk_quat_from_axis_angle(v1, t1),
                       fk_quat_from_axis_angle(v2, t2));

@@ -20,14 +20,6 @@ static double mdiff(fk_mat3 A, fk_mat3 B) {
   return fk_mat3_max_abs(fk_mat3_sub(A, B));
 }
 
-static fk_vec3 rand_unit_vec(void) {
-  fk_vec3 v, u;
-  do v = fk_vec3_make(fk_rng_uniform(-1, 1), fk_rng_uniform(-1, 1),
-                      fk_rng_uniform(-1, 1));
-  while (!(fk_vec3_norm(v) > 0.1 && fk_vec3_norm(v) <= 1));
-  (void)fk_vec3_unit(v, &u);
-  return u;
-}
 
 static fk_vec3 rand_vec(double lo, double hi) {
   return fk_vec3_make(fk_rng_uniform(lo, hi), fk_rng_uniform(lo, hi),
@@ -180,7 +172,7 @@ static void test_exp_series(void) {
     double l, d, dr;
     if (n % 10 == 0) l = fk_rng_uniform(PI, 5.0); /* beyond pi, still valid */
     else l = pow(10.0, fk_rng_uniform(-10, log10(PI)));
-    x = fk_vec3_scale(rand_unit_vec(), l);
+    x = fk_vec3_scale(fk_rng_unit_vec(), l);
     l = fk_vec3_norm(x);
     R = fk_so3_exp(x);
     S = exp_series(x, &nt);
@@ -218,7 +210,7 @@ static void test_exp_properties(void) {
   double worst_res = 0;
   for (n = 0; n < 10000; n++) {
     double l = fk_rng_uniform(0, PI), lx, res;
-    fk_vec3 u = rand_unit_vec(), x = fk_vec3_scale(u, l), y;
+    fk_vec3 u = fk_rng_unit_vec(), x = fk_vec3_scale(u, l), y;
     fk_mat3 R = fk_so3_exp(x), Q;
     fk_quat q, qe;
     lx = sqrt(x.x * x.x + x.y * x.y + x.z * x.z);
@@ -271,7 +263,7 @@ static void test_exp_large(void) {
   fk_mat3 R, S;
   for (n = 0; n < 2000; n++) {
     double l = fk_rng_uniform(PI, 3 * PI);
-    fk_vec3 u = rand_unit_vec(), y;
+    fk_vec3 u = fk_rng_unit_vec(), y;
     R = fk_so3_exp(fk_vec3_scale(u, l));
     S = fk_so3_exp(fk_vec3_scale(u, l - 2 * PI));
     CHECK_NEAR(mdiff(R, S), 0.0, 20 * EPS);
@@ -297,7 +289,7 @@ static void test_exp_large(void) {
   }
   /* Definition 23.16(i): exp(pi u) = exp(-pi u), the closed diameter */
   {
-    fk_vec3 u = rand_unit_vec();
+    fk_vec3 u = fk_rng_unit_vec();
     CHECK_NEAR(mdiff(fk_so3_exp(fk_vec3_scale(u, PI)),
                      fk_so3_exp(fk_vec3_scale(u, -PI))), 0.0, 16 * EPS);
   }
@@ -314,7 +306,7 @@ static void test_to_rotvec(void) {
   for (n = 0; n < 10000; n++) {
     double l = n % 2 ? fk_rng_uniform(0, PI - 1e-6)
                      : pow(10.0, fk_rng_uniform(-300, 0));
-    fk_vec3 x = fk_vec3_scale(rand_unit_vec(), l);
+    fk_vec3 x = fk_vec3_scale(fk_rng_unit_vec(), l);
     fk_quat q = fk_so3_exp_quat(x);
     l = fk_vec3_norm(x);
     CHECK_NEAR(fk_vec3_dist(fk_quat_to_rotvec(q), x), 0.0, ROTVEC_TOL * l);
@@ -375,7 +367,7 @@ static void test_log(void) {
   for (n = 0; n < 100000; n++) {
     double l = n % 2 ? fk_rng_uniform(0, PI)
                      : pow(10.0, fk_rng_uniform(-300, log10(PI)));
-    fk_vec3 x = fk_vec3_scale(rand_unit_vec(), l);
+    fk_vec3 x = fk_vec3_scale(fk_rng_unit_vec(), l);
     (void)log_err(x, &rel);
     CHECK_NEAR(rel, 0.0, LOG_TOL);
     if (rel > worst_rel) worst_rel = rel;
@@ -385,7 +377,7 @@ static void test_log(void) {
   for (n = 0; n < 4000; n++) {
     fk_vec3 x;
     k = n % 4;
-    x = fk_vec3_scale(rand_unit_vec(), PI - deltas[k] * fk_rng_uniform(1, 2));
+    x = fk_vec3_scale(fk_rng_unit_vec(), PI - deltas[k] * fk_rng_uniform(1, 2));
     (void)log_err(x, &rel);
     CHECK_NEAR(rel, 0.0, LOG_TOL);
     if (rel > worst_pi) worst_pi = rel;
@@ -394,7 +386,7 @@ static void test_log(void) {
    * to rounding; accept either, and the result must lie in B3(pi) up to
    * the 2 eps of its unit vector */
   for (n = 0; n < 4000; n++) {
-    fk_vec3 x = fk_vec3_scale(rand_unit_vec(), PI);
+    fk_vec3 x = fk_vec3_scale(fk_rng_unit_vec(), PI);
     double d1, d2;
     y = fk_so3_log(fk_so3_exp(x));
     d1 = fk_vec3_dist(y, x);
