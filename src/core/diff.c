@@ -1,6 +1,5 @@
 #include "frenetkit/diff.h"
 
-#include <float.h>
 #include <math.h>
 
 #include "frenetkit/fornberg.h"
@@ -11,7 +10,7 @@
  * ~ 3.6 of its own standard deviations (uniform errors, third derivative
  * of order 8); 6 leaves room for the pooled estimate to be 40% low, a
  * 4.5-sigma event for 64 samples. Checked on 10^5 samples of each catalog
- * curve at every order (tests/unit/test_diff.c). */
+ * curve at every order (tests/unit/test_frames.c). */
 #define NOISE_K 6.0
 
 /* Probes for a single point (fk_diff_at): stencils shifted by a fraction

@@ -105,7 +105,8 @@ static fk_status choose_step(const fk_diff *d, fk_alpha_fn alpha, const void *ct
   out->grid_stride = 0;
   const double dt = (t1 - t0) / (double)(n - 1);
   const double k = floor(out->step / dt + 0.5);
-  /* The grid evaluates alpha at n + 2 R k samples: allow up to 3n. */
+  /* Each chunk of the grid evaluates alpha 2 R k times past its ends:
+   * allow that up to twice the number of samples. */
   if (out->step_mode == FK_STEP_DIRECT && k >= MIN_GRID_STRIDE &&
       k * fk_diff_half_width(d) <= (double)n) {
     out->step_mode = FK_STEP_GRID;
@@ -173,10 +174,10 @@ static fk_status not_finite(chunk *c, double t) {
 }
 
 /* Jets are finished in blocks of consecutive samples: the rounding noise
- * of the values is pooled over the block (fk_diff_pool_noise), which is
- * what makes the error bars both safe and tight (diff.h). 64 samples give
- * the pooled level to ~10%; a short last block is pooled with the one
- * before it. */
+ * of the values is pooled over the block (root mean square, as in
+ * fk_diff_pool_noise), which is what makes the error bars both safe and
+ * tight (diff.h). 64 samples give the pooled level to ~10%; a short last
+ * block is pooled with the one before it. */
 #define BLOCK 64
 typedef struct block {
   chunk *c;
