@@ -1,5 +1,6 @@
 # The frenetkit command line: build/frenetkit.
-add_executable(frenetkit_cli main.c args.c outset.c report.c cmd_list.c cmd_analyze.c)
+add_executable(frenetkit_cli main.c args.c outset.c report.c curve_options.c cmd_list.c
+  cmd_analyze.c)
 set_target_properties(frenetkit_cli PROPERTIES
   OUTPUT_NAME frenetkit
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -5,15 +5,37 @@
 #include <string.h>
 
 #include "frenetkit/tube.h"
+#include "vtp_util.h"
 
-static fk_vtk_status fail(fk_vtk_poly *p, char *err, size_t errlen,
-                          const char *path, const char *what) {
+fk_vtk_status fk_vtp_fail(fk_vtk_poly *p, char *err, size_t errlen, const char *where,
+                          const char *what) {
   fk_vtk_status s = p ? fk_vtk_poly_status(p) : FK_VTK_ENOMEM;
   if (s == FK_VTK_OK) s = FK_VTK_EINVAL;
-  snprintf(err, errlen, "%s: %s%s%s", path, what, p ? ": " : "",
+  snprintf(err, errlen, "%s: %s%s%s", where, what, p ? ": " : "",
            p ? fk_vtk_poly_error(p) : "");
   fk_vtk_poly_free(p);
   return s;
+}
+
+fk_vtk_status fk_vtp_write(fk_vtk_poly *p, const char *path, fk_vtk_compression c,
+                           char *err, size_t errlen) {
+  if (fk_vtk_poly_write(p, path, c, 0) != FK_VTK_OK)
+    return fk_vtp_fail(p, err, errlen, path, "cannot write");
+  fk_vtk_poly_free(p);
+  return FK_VTK_OK;
+}
+
+void fk_vtp_polylines(size_t first, size_t m, const unsigned char *cut, int64_t *offsets,
+                      int64_t *conn, size_t *ncells, size_t *nconn) {
+  for (size_t k = 0; k < m; k++) {
+    if (k == 0 || (cut && cut[k])) {
+      if (offsets) offsets[*ncells] = (int64_t)*nconn;
+      ++*ncells;
+    }
+    if (conn) conn[*nconn] = (int64_t)(first + k);
+    ++*nconn;
+  }
+  if (offsets) offsets[*ncells] = (int64_t)*nconn;
 }
 
 /* The curve file's point arrays: name, components, and where fk_frames
@@ -41,24 +63,24 @@ fk_vtk_status fk_frames_curve_poly(size_t n, fk_vtk_poly **poly, fk_frames *view
   memset(view, 0, sizeof *view);
   view->n = n;
   double *xyz = p ? fk_vtk_poly_points(p, n) : NULL;
-  if (!xyz) return fail(p, err, errlen, where, "cannot allocate the points");
+  if (!xyz) return fk_vtp_fail(p, err, errlen, where, "cannot allocate the points");
   view->point = (fk_vec3 *)xyz;
   int64_t *off, *conn;
   if (fk_vtk_poly_cells(p, FK_VTK_LINES, 1, n, &off, &conn) != FK_VTK_OK)
-    return fail(p, err, errlen, where, "cannot allocate the polyline");
+    return fk_vtp_fail(p, err, errlen, where, "cannot allocate the polyline");
   off[0] = 0;
   off[1] = (int64_t)n;
   for (size_t i = 0; i < n; i++) conn[i] = (int64_t)i;
   for (size_t k = 0; k < NSLOTS; k++) {
     double *a = fk_vtk_poly_array_f64(p, curve_arrays[k].name, curve_arrays[k].ncomp);
-    if (!a) return fail(p, err, errlen, where, "cannot allocate a point array");
+    if (!a) return fk_vtp_fail(p, err, errlen, where, "cannot allocate a point array");
     *slot_of(view, &curve_arrays[k]) = a;
   }
   view->degenerate = fk_vtk_poly_array_u8(p, "degenerate", 1);
   if (!view->degenerate)
-    return fail(p, err, errlen, where, "cannot allocate a point array");
+    return fk_vtp_fail(p, err, errlen, where, "cannot allocate a point array");
   if (fk_vtk_poly_set_normals(p, "N") != FK_VTK_OK)
-    return fail(p, err, errlen, where, "cannot set the normals");
+    return fk_vtp_fail(p, err, errlen, where, "cannot set the normals");
   *poly = p;
   return FK_VTK_OK;
 }
@@ -75,10 +97,7 @@ fk_vtk_status fk_frames_write_curve(const fk_frames *f, const char *path,
   for (size_t k = 0; k < NSLOTS; k++)
     memcpy(*slot_of(&view, &curve_arrays[k]), *slot_of((fk_frames *)f, &curve_arrays[k]),
            f->n * (size_t)curve_arrays[k].ncomp * sizeof(double));
-  if (fk_vtk_poly_write(p, path, c, 0) != FK_VTK_OK)
-    return fail(p, err, errlen, path, "cannot write");
-  fk_vtk_poly_free(p);
-  return FK_VTK_OK;
+  return fk_vtp_write(p, path, c, err, errlen);
 }
 
 fk_vtk_status fk_frames_write_tube(const fk_frames *f, double radius,
@@ -89,14 +108,14 @@ fk_vtk_status fk_frames_write_tube(const fk_frames *f, double radius,
   fk_vtk_poly *p = fk_vtk_poly_create();
   float *xyz = p ? fk_vtk_poly_points_f32(p, n * S) : NULL;
   float *nrm = xyz ? fk_vtk_poly_array_f32(p, "Normals", 3) : NULL;
-  if (!nrm) return fail(p, err, errlen, path, "cannot allocate the tube");
+  if (!nrm) return fk_vtp_fail(p, err, errlen, path, "cannot allocate the tube");
   if (fk_tube_fill(f->point, f->N, f->B, f->degenerate, n, radius, sides, xyz,
                    nrm) != 0)
-    return fail(p, err, errlen, path, "no frame to sweep the tube with");
+    return fk_vtp_fail(p, err, errlen, path, "no frame to sweep the tube with");
   int64_t *off, *conn;
   if (fk_vtk_poly_cells(p, FK_VTK_STRIPS, S, 2 * n * S, &off, &conn) !=
       FK_VTK_OK)
-    return fail(p, err, errlen, path, "cannot allocate the strips");
+    return fk_vtp_fail(p, err, errlen, path, "cannot allocate the strips");
   fk_tube_strips(n, sides, off, conn);
 
   const struct { const char *name; const double *data; } scalars[] = {
@@ -106,14 +125,12 @@ fk_vtk_status fk_frames_write_tube(const fk_frames *f, double radius,
       {"arclength", f->arclength}};
   for (size_t k = 0; k < sizeof scalars / sizeof scalars[0]; k++) {
     float *dst = fk_vtk_poly_array_f32(p, scalars[k].name, 1);
-    if (!dst) return fail(p, err, errlen, path, "cannot allocate a tube array");
+    if (!dst) return fk_vtp_fail(p, err, errlen, path, "cannot allocate a tube array");
     for (size_t i = 0; i < n; i++)
       for (size_t s = 0; s < S; s++) dst[i * S + s] = (float)scalars[k].data[i];
   }
   if (fk_vtk_poly_set_normals(p, "Normals") != FK_VTK_OK ||
-      fk_vtk_poly_set_scalars(p, "curvature") != FK_VTK_OK ||
-      fk_vtk_poly_write(p, path, c, 0) != FK_VTK_OK)
-    return fail(p, err, errlen, path, "cannot write");
-  fk_vtk_poly_free(p);
-  return FK_VTK_OK;
+      fk_vtk_poly_set_scalars(p, "curvature") != FK_VTK_OK)
+    return fk_vtp_fail(p, err, errlen, path, "cannot set the active arrays");
+  return fk_vtp_write(p, path, c, err, errlen);
 }
