@@ -95,3 +95,35 @@ const char *fk_option_value(int argc, char **argv, int *i) {
   }
   return argv[++*i];
 }
+
+int fk_cli_parse_list(const char *opt, const char *s, double *out, int n) {
+  char buf[512], label[640];
+  const char *p = s;
+  int k;
+  size_t len = strlen(s);
+  if (len >= sizeof buf) {
+    fk_cli_error("%s '%.40s...' is too long", opt, s);
+    return -1;
+  }
+  for (k = 0; k < n; k++) {
+    const char *comma = strchr(p, ',');
+    size_t piece = comma ? (size_t)(comma - p) : strlen(p);
+    if (k == n - 1 && comma) {
+      int count = n + 1;
+      for (comma = strchr(comma + 1, ','); comma; comma = strchr(comma + 1, ',')) count++;
+      fk_cli_error("%s '%s' has %d numbers, want %d (comma-separated)", opt, s, count, n);
+      return -1;
+    }
+    if (k < n - 1 && !comma) {
+      fk_cli_error("%s '%s' has %d number%s, want %d (comma-separated)", opt, s, k + 1,
+                   k ? "s" : "", n);
+      return -1;
+    }
+    memcpy(buf, p, piece);
+    buf[piece] = '\0';
+    snprintf(label, sizeof label, "%s '%s': number %d,", opt, s, k + 1);
+    if (fk_parse_double(label, buf, &out[k])) return -1;
+    p += piece + 1;
+  }
+  return 0;
+}

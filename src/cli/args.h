@@ -20,6 +20,9 @@ int fk_parse_size(const char *opt, const char *s, size_t lo, size_t hi,
                   size_t *out);
 /* "T0:T1" with T0 < T1, both finite. */
 int fk_parse_range(const char *opt, const char *s, double *t0, double *t1);
+/* Exactly n comma-separated finite numbers "x1,...,xn" into out; the
+ * message names opt, the whole value and the bad piece. */
+int fk_cli_parse_list(const char *opt, const char *s, double *out, int n);
 /* The value of an option that takes one: argv[*i + 1], advancing *i; NULL
  * (and a message) when it is missing. */
 const char *fk_option_value(int argc, char **argv, int *i);

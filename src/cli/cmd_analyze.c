@@ -11,6 +11,7 @@
 #include "frenetkit/tube.h"
 #include "curve_options.h"
 #include "outset.h"
+#include "rotation_files.h"
 #include "report.h"
 
 static const char help_head[] =
@@ -179,7 +180,10 @@ int fk_cmd_analyze(int argc, char **argv) {
     fk_cli_error("%s", err);
     goto done;
   }
-  /*ROTATION_FILES*/
+  if (fk_write_rotation_files(&out, o.c.dir, o.c.name, f.quaternion, f.t, f.n,
+                              o.c.compression))
+    goto done;
+  for (int i = 3; i < out.n; i++) r.files[r.nfiles++] = out.final_path[i];
   if (fk_report_write_json(&r, json_tmp) || fk_outset_commit(&out)) goto done;
   fk_report_print_summary(&r, stdout);
   rc = FK_EXIT_OK;

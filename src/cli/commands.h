@@ -5,5 +5,10 @@
 
 int fk_cmd_list(int argc, char **argv);
 int fk_cmd_analyze(int argc, char **argv);
+int fk_cmd_rotation_curve(int argc, char **argv);
+int fk_cmd_surface(int argc, char **argv);
+int fk_cmd_euler(int argc, char **argv);
+int fk_cmd_quat(int argc, char **argv);
+int fk_cmd_verify(int argc, char **argv);
 
 #endif

@@ -14,7 +14,13 @@ static const char usage[] =
     "\n"
     "commands:\n"
     "  list       the curve catalog, with parameters, defaults and ranges\n"
-    "  analyze    sample a curve into frames: CURVE.vtp, CURVE_tube.vtp, CURVE.json\n"
+    "  analyze    sample a curve into frames: CURVE.vtp, CURVE_tube.vtp, CURVE.json,\n"
+    "             and its Frenet rotation curve\n"
+    "  rotation-curve  gamma(t) = expA[alpha(t)] for alpha in B3(pi), by name\n"
+    "  surface    x(u, v) = gamma(u) beta(v), the chapter's figures or any pair\n"
+    "  euler      Euler angles in all 12 sequences, to and from matrices and quaternions\n"
+    "  quat       a quaternion calculator (products, conjugates, rotations)\n"
+    "  verify     check every computable claim of the chapter, one row each\n"
     "\n"
     "frenetkit COMMAND --help describes a command.\n"
     "exit status: 0 success, 1 failure, 2 usage error.\n";
@@ -22,6 +28,11 @@ static const char usage[] =
 static const struct { const char *name; int (*run)(int, char **); } commands[] = {
     {"list", fk_cmd_list},
     {"analyze", fk_cmd_analyze},
+    {"rotation-curve", fk_cmd_rotation_curve},
+    {"surface", fk_cmd_surface},
+    {"euler", fk_cmd_euler},
+    {"quat", fk_cmd_quat},
+    {"verify", fk_cmd_verify},
 };
 
 int main(int argc, char **argv) {

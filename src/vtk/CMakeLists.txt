@@ -35,8 +35,9 @@ if(NOT VTK_FOUND)
 endif()
 message(STATUS "frenetkit: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
-# frames_vtp.c: fk_frames -> .vtp, plain C on top of the adapter.
-add_library(frenetkit_vtk vtk_writer.cxx frames_vtp.c)
+# frames_vtp.c, rotation_vtp.c: frames, rotation curves and surfaces ->
+# .vtp, plain C on top of the adapter.
+add_library(frenetkit_vtk vtk_writer.cxx frames_vtp.c rotation_vtp.c)
 add_library(frenetkit::frenetkit_vtk ALIAS frenetkit_vtk)
 set_target_properties(frenetkit_vtk PROPERTIES
   CXX_STANDARD 17

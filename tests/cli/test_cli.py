@@ -261,6 +261,64 @@ def case_analyze_viviani():
         fail("viviani is a closed rotation curve: lift_closed must be reported")
 
 
+def rotation(name, *extra):
+    d = tempfile.mkdtemp()
+    out = expect(["rotation-curve", name, "-o", d, *extra], 0)
+    base = name
+    for a, b in zip(extra, extra[1:]):
+        if a == "--name":
+            base = b
+    for suffix in ("columns", "ball", "sphere", "lift", "frame"):
+        if not os.path.isfile(os.path.join(d, f"{base}_{suffix}.vtp")):
+            fail(f"rotation-curve {name}: {base}_{suffix}.vtp missing")
+    with open(os.path.join(d, base + "_rotation.json")) as f:
+        return json.load(f), out
+
+
+def case_rotation_curve():
+    # Section 23.5: example (i) is a single turn about a fixed axis, closed
+    # (expA[-pi u] = expA[pi u]) and not null-homotopic: its lift ends at -q.
+    r, _ = rotation("axis")
+    if r["closed"] is not True or r["lift_closed"] is not False:
+        fail(f"axis: closed {r['closed']}, lift_closed {r['lift_closed']}")
+    near("axis max_norm", r["max_norm"], math.pi, 1e-12)
+    # gamma[1] over [0, 2 pi] is the double of the single turn: null-homotopic;
+    # over [0, pi] it is the single turn.
+    r, _ = rotation("homotopy")
+    if r["lift_closed"] is not True:
+        fail(f"gamma[1] on [0, 2 pi]: lift_closed {r['lift_closed']}, want true")
+    r, _ = rotation("homotopy", "--range", "0:3.141592653589793", "--name", "half")
+    if r["closed"] is not True or r["lift_closed"] is not False:
+        fail(f"gamma[1] on [0, pi]: closed {r['closed']}, lift_closed {r['lift_closed']}")
+    # The homotopy gamma[1 - a] keeps the class while it deforms to the identity.
+    for n in (4, 12, 16):
+        r, _ = rotation("homotopy", "-p", f"a={1 - n / 17}")
+        if r["lift_closed"] is not True:
+            fail(f"gamma[1 - {n}/17]: the class changed")
+    expect(["rotation-curve", "--list"], 0, stdout_has="ellipse")
+    expect(["rotation-curve", "ellipse", "-p", "a=2"], 2, stderr_has="leaves the ball B3(pi)")
+    expect(["rotation-curve", "spiral"], 2, stderr_has="unknown curve 'spiral'")
+    expect(["rotation-curve", "axis", "--order", "4"], 2, stderr_has="unknown option '--order'")
+    expect(["rotation-curve", "axis", "-p", "ux=0", "-p", "uz=0"], 2, stderr_has="axis is not finite")
+
+
+def case_surface():
+    out = expect(["surface", "--list"], 0)
+    names = out.split()
+    if names != ["figure_23_1", "figure_23_9", "figure_23_3"]:
+        fail(f"surface --list: {names}")
+    with tempfile.TemporaryDirectory() as d:
+        expect(["surface", "figure_23_1", "-n", "20,10", "-o", d], 0, stdout_has="20 x 10")
+        expect(["surface", "--rotation", "ellipse", "--curve", "viviani", "-n", "30,30", "-o", d], 0)
+        for f in ("figure_23_1_surface.vtp", "ellipse_viviani_surface.vtp"):
+            if not os.path.isfile(os.path.join(d, f)):
+                fail(f"surface: {f} missing")
+    expect(["surface", "figure_99"], 2, stderr_has="unknown surface 'figure_99'")
+    expect(["surface", "figure_23_1", "-n", "1,5"], 2, stderr_has="-n '1' is outside [2, 4000]")
+    expect(["surface", "--rotation", "ellipse"], 2, stderr_has="give both --rotation and --curve")
+    expect(["surface", "--rotation", "ellipse", "--curve", "spiral"], 2, stderr_has="unknown curve 'spiral'")
+
+
 if __name__ == "__main__":
     globals()["case_" + sys.argv[2]]()
     print(f"{sys.argv[2]}: {failures} failure(s)")

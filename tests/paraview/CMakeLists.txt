@@ -104,3 +104,19 @@ else()
 endif()
 set_tests_properties(paraview.cli_outputs PROPERTIES
   FIXTURES_REQUIRED fk_pv_cli_outputs TIMEOUT 300)
+
+# The rotation-curve files (of the analyses' Frenet rotation curves too) and
+# the surfaces.
+if(FK_PVBATCH AND FK_XVFB_RUN)
+  add_test(NAME paraview.rotation_outputs
+    COMMAND ${FK_XVFB_RUN} -a -s "-screen 0 1024x768x24 -noreset"
+      ${FK_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/check_rotation.py ${_fk_cli_out}
+      --curve helix --curve twisted_cubic --curve viviani --curve ellipse
+      --curve half_circle --curve homotopy
+      --surface figure_23_1 --surface figure_23_9 --surface figure_23_3)
+else()
+  add_test(NAME paraview.rotation_outputs
+    COMMAND ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_BINARY_DIR}/missing_paraview.cmake)
+endif()
+set_tests_properties(paraview.rotation_outputs PROPERTIES
+  FIXTURES_REQUIRED fk_pv_cli_outputs TIMEOUT 300)

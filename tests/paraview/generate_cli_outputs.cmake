@@ -1,8 +1,11 @@
-# The analyses the ParaView check opens: a fresh folder each run.
+# The analyses, rotation curves and surfaces the ParaView checks open: a
+# fresh folder each run.
 file(REMOVE_RECURSE "${OUT}")
-foreach(curve helix twisted_cubic viviani)
-  execute_process(COMMAND "${CLI}" analyze ${curve} -o "${OUT}" RESULT_VARIABLE rc OUTPUT_QUIET)
+foreach(cmd "analyze;helix" "analyze;twisted_cubic" "analyze;viviani"
+            "rotation-curve;ellipse" "rotation-curve;half_circle" "rotation-curve;homotopy"
+            "surface;figure_23_1" "surface;figure_23_9" "surface;figure_23_3")
+  execute_process(COMMAND "${CLI}" ${cmd} -o "${OUT}" RESULT_VARIABLE rc OUTPUT_QUIET)
   if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "frenetkit analyze ${curve} failed (${rc})")
+    message(FATAL_ERROR "frenetkit ${cmd} failed (${rc})")
   endif()
 endforeach()

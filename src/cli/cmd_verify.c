@@ -1,0 +1,156 @@
+/* cmd_verify.c -- `frenetkit verify`: run the registry of chapter 23's
+ * computable claims (verify/verify.h) and print a table or JSON. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "args.h"
+#include "commands.h"
+#include "verify/verify.h"
+
+#define DEFAULT_SEED 23u      /* the chapter's number; any value will do */
+#define DEFAULT_TRIALS 1000u  /* ~0.1 s for the whole table */
+#define MAX_TRIALS 10000000u  /* ~15 min: beyond that, a typo */
+
+static const char help[] =
+    "usage: frenetkit verify [--json] [--only ID] [--seed N] [--trials N] [--list]\n"
+    "\n"
+    "Checks each computable claim of chapter 23 (lemmas, theorems, numbered\n"
+    "equations, exercises) with frenetkit's own functions, and prints one row\n"
+    "per claim: its id as the chapter names it, the claim, the measured error\n"
+    "(or value), the tolerance with its justification, and PASS or FAIL.\n"
+    "\n"
+    "  --json       a JSON list of objects {id, claim, value, tolerance,\n"
+    "               relation, pass, justification, note, seed, trials}\n"
+    "  --only ID    run one claim, e.g. --only \"Thm 23.4(i)\" (see --list)\n"
+    "  --seed N     seed of the random inputs (default 23); each claim's stream\n"
+    "               is derived from the seed and its id, so --only reproduces it\n"
+    "  --trials N   random inputs per randomised claim, 1..10000000 (default 1000)\n"
+    "  --list       print the claim ids and exit\n"
+    "\n"
+    "exit status: 0 every claim passes, 1 some claim fails, 2 usage error.\n";
+
+typedef struct options {
+  int json, list;
+  const fk_vcheck *only;
+  fk_vctx ctx;
+} options;
+
+static int parse_options(int argc, char **argv, options *o) {
+  int i;
+  size_t v;
+  o->json = o->list = 0;
+  o->only = NULL;
+  o->ctx.seed = DEFAULT_SEED;
+  o->ctx.trials = DEFAULT_TRIALS;
+  for (i = 1; i < argc; i++) {
+    const char *a = argv[i], *s;
+    if (!strcmp(a, "--json")) {
+      o->json = 1;
+    } else if (!strcmp(a, "--list")) {
+      o->list = 1;
+    } else if (!strcmp(a, "--only")) {
+      if (!(s = fk_option_value(argc, argv, &i))) return -1;
+      if (!(o->only = fk_verify_find(s))) {
+        fk_cli_error("--only '%s' is not a claim id (try 'frenetkit verify --list')", s);
+        return -1;
+      }
+    } else if (!strcmp(a, "--seed")) {
+      if (!(s = fk_option_value(argc, argv, &i)) ||
+          fk_parse_size(a, s, 0, (size_t)-1, &v))
+        return -1;
+      o->ctx.seed = (uint64_t)v;
+    } else if (!strcmp(a, "--trials")) {
+      if (!(s = fk_option_value(argc, argv, &i)) ||
+          fk_parse_size(a, s, 1, MAX_TRIALS, &o->ctx.trials))
+        return -1;
+    } else {
+      fk_cli_error("unknown option '%s' (try 'frenetkit verify --help')", a);
+      return -1;
+    }
+  }
+  return 0;
+}
+
+static int passes(const fk_vresult *r) {
+  if (r->error || isnan(r->value) || isnan(r->tolerance)) return 0;
+  return r->rel == FK_VREL_GE ? r->value >= r->tolerance : r->value <= r->tolerance;
+}
+
+static void json_string(FILE *f, const char *s) {
+  fputc('"', f);
+  for (; *s; s++) {
+    unsigned char c = (unsigned char)*s;
+    if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
+    else if (c < 0x20) fprintf(f, "\\u%04x", c);
+    else fputc(c, f);
+  }
+  fputc('"', f);
+}
+
+static void json_number(FILE *f, double x) {
+  if (isfinite(x)) fprintf(f, "%.17g", x);
+  else fputs("null", f);
+}
+
+static void print_json_row(FILE *f, const fk_vcheck *c, const fk_vresult *r,
+                           const fk_vctx *ctx, int first) {
+  fputs(first ? "[\n  {" : ",\n  {", f);
+  fputs("\"id\": ", f); json_string(f, c->id);
+  fputs(", \"claim\": ", f); json_string(f, c->claim);
+  fputs(", \"value\": ", f); json_number(f, r->value);
+  fputs(", \"tolerance\": ", f); json_number(f, r->tolerance);
+  fprintf(f, ", \"relation\": \"%s\"", r->rel == FK_VREL_GE ? ">=" : "<=");
+  fprintf(f, ", \"pass\": %s", passes(r) ? "true" : "false");
+  fputs(", \"justification\": ", f); json_string(f, r->justification);
+  fputs(", \"note\": ", f); json_string(f, r->note);
+  if (c->randomised)
+    fprintf(f, ", \"seed\": %llu, \"trials\": %zu", (unsigned long long)ctx->seed, ctx->trials);
+  else
+    fputs(", \"seed\": null, \"trials\": null", f);
+  fputc('}', f);
+}
+
+static void print_table_row(FILE *f, const fk_vcheck *c, const fk_vresult *r) {
+  fprintf(f, "%-22s %-58s %10.3g  %s %-9.3g %s\n", c->id, c->claim, r->value,
+          r->rel == FK_VREL_GE ? ">=" : "<=", r->tolerance, passes(r) ? "PASS" : "FAIL");
+  fprintf(f, "%-22s tolerance: %s\n", "", r->justification);
+  if (r->note[0]) fprintf(f, "%-22s note: %s\n", "", r->note);
+}
+
+int fk_cmd_verify(int argc, char **argv) {
+  options o;
+  size_t i, n, failed = 0, ran = 0;
+  if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
+    fputs(help, stdout);
+    return FK_EXIT_OK;
+  }
+  if (parse_options(argc, argv, &o)) return FK_EXIT_USAGE;
+  n = fk_verify_count();
+  if (o.list) {
+    for (i = 0; i < n; i++) printf("%-22s %s\n", fk_verify_at(i)->id, fk_verify_at(i)->claim);
+    return FK_EXIT_OK;
+  }
+  if (!o.json) {
+    printf("frenetkit verify: chapter 23, seed %llu (--seed), %zu trials per "
+           "randomised claim (--trials); eps = 2^-52\n\n",
+           (unsigned long long)o.ctx.seed, o.ctx.trials);
+    printf("%-22s %-58s %10s  %-12s %s\n", "ID", "CLAIM", "VALUE", "TOLERANCE", "RESULT");
+  }
+  for (i = 0; i < n; i++) {
+    const fk_vcheck *c = fk_verify_at(i);
+    fk_vresult r;
+    if (o.only && c != o.only) continue;
+    memset(&r, 0, sizeof r);
+    r.value = NAN;
+    r.tolerance = NAN;
+    c->run(&o.ctx, &r);
+    if (!passes(&r)) failed++;
+    if (o.json) print_json_row(stdout, c, &r, &o.ctx, ran == 0);
+    else print_table_row(stdout, c, &r);
+    ran++;
+  }
+  if (o.json) fputs(ran ? "\n]\n" : "[]\n", stdout);
+  else printf("\n%zu claims: %zu pass, %zu fail\n", ran, ran - failed, failed);
+  return failed ? FK_EXIT_FAILURE : FK_EXIT_OK;
+}

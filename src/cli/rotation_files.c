@@ -1,0 +1,41 @@
+#include "rotation_files.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "args.h"
+#include "frenetkit/quat.h"
+#include "frenetkit/rotation_vtp.h"
+#include "frenetkit/so3.h"
+
+int fk_write_rotation_files(fk_outset *o, const char *dir, const char *base,
+                            const fk_quat *q, const double *t, size_t n,
+                            fk_vtk_compression c) {
+  static const char *const suffix[] = {"columns", "ball", "sphere", "lift", "frame"};
+  const char *tmp[5];
+  char name[FK_PATH_MAX], err[FK_PATH_MAX + 256];
+  for (int k = 0; k < 5; k++) {
+    snprintf(name, sizeof name, "%s_%s.vtp", base, suffix[k]);
+    if (!(tmp[k] = fk_outset_add(o, dir, name))) return -1;
+  }
+  /* The ball takes the rotation vectors of the samples that have one. */
+  fk_vec3 *x = malloc((n ? n : 1) * sizeof *x);
+  double *tx = malloc((n ? n : 1) * sizeof *tx);
+  size_t m = 0;
+  for (size_t i = 0; x && tx && i < n; i++)
+    if (fk_quat_norm2(q[i]) > 0) {
+      x[m] = fk_quat_to_rotvec(q[i]);
+      tx[m++] = t[i];
+    }
+  int bad = !x || !tx;
+  if (bad) snprintf(err, sizeof err, "out of memory");
+  bad = bad || fk_rotation_write_columns(q, t, n, tmp[0], c, err, sizeof err) ||
+        fk_rotation_write_ball(x, tx, m, tmp[1], c, err, sizeof err) ||
+        fk_rotation_write_sphere(FK_PI, tmp[2], c, err, sizeof err) ||
+        fk_rotation_write_lift(q, t, n, tmp[3], c, err, sizeof err) ||
+        fk_rotation_write_frame(q, t, n, tmp[4], c, err, sizeof err);
+  free(x);
+  free(tx);
+  if (bad) fk_cli_error("%s", err);
+  return bad ? -1 : 0;
+}

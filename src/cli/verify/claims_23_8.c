@@ -1,0 +1,420 @@
+/* claims_23_8.c -- section 23.8, the exercises with numerical content:
+ * 1-8, 11, 12 (9 and 10 are with section 23.7's curves). */
+#include <complex.h>
+#include <math.h>
+
+#include "frenetkit/curve.h"
+#include "frenetkit/frenet.h"
+#include "frenetkit/mat3.h"
+#include "frenetkit/quat.h"
+#include "frenetkit/so3.h"
+#include "frenetkit/su2.h"
+#include "frenetkit/vec3.h"
+#include "verify.h"
+
+/* Sample points per curve for Exercise 11. */
+#define EX11_SAMPLES 24
+
+/* Ex 1(a): A^3 = -|x|^2 A; (b): A^2 = x x^T - |x|^2 I, A = A[x], |x| <= 2. */
+static void ex_1a(const fk_vctx *ctx, fk_vresult *r) {
+  fk_vrng g;
+  size_t k;
+  double worst = 0.0;
+  fk_vrng_init(&g, ctx, "Ex 1(a)");
+  for (k = 0; k < ctx->trials; k++) {
+    fk_vec3 x = fk_vrng_vec(&g, 0.0, 2.0);
+    fk_mat3 A = fk_so3_skew(x);
+    double n2 = fk_vec3_dot(x, x);
+    worst = fk_vmax(worst, fk_vmdiff(fk_mat3_mul(A, fk_mat3_mul(A, A)), fk_mat3_scale(A, -n2)));
+  }
+  r->value = worst;
+  r->tolerance = 64 * FK_VEPS;
+  fk_vjust(r, "64 eps: |x| <= 2, entries of A^3 are ~|x|^3 = 8 in size; two "
+              "products 2 eps relative each (4 eps x 8 = 32 eps), |x|^2 A 2 eps x 8: "
+              "48 eps, rounded up");
+}
+
+static void ex_1b(const fk_vctx *ctx, fk_vresult *r) {
+  fk_vrng g;
+  size_t k;
+  double worst = 0.0;
+  fk_vrng_init(&g, ctx, "Ex 1(b)");
+  for (k = 0; k < ctx->trials; k++) {
+    fk_vec3 x = fk_vrng_vec(&g, 0.0, 2.0);
+    fk_mat3 A = fk_so3_skew(x);
+    fk_mat3 want = fk_mat3_sub(fk_mat3_outer(x, x),
+                               fk_mat3_scale(fk_mat3_identity(), fk_vec3_dot(x, x)));
+    worst = fk_vmax(worst, fk_vmdiff(fk_mat3_mul(A, A), want));
+  }
+  r->value = worst;
+  r->tolerance = 32 * FK_VEPS;
+  fk_vjust(r, "32 eps: entries ~|x|^2 = 4; A^2 2 eps relative, x x^T - |x|^2 I "
+              "3 eps relative: 20 eps, rounded up");
+}
+
+/* Ex 2: p q - q p = 2 Im p x Im q (from (23.17)), so p q = q p iff the
+ * imaginary parts are parallel; checked as | |pq - qp| - 2 |v1 x v2| |, and
+ * on parallel pairs q = b + s v1, where the commutator must vanish. */
+static void ex_2(const fk_vctx *ctx, fk_vresult *r) {
+  fk_vrng g;
+  size_t k;
+  double worst = 0.0, par = 0.0;
+  fk_vrng_init(&g, ctx, "Ex 2");
+  for (k = 0; k < ctx->trials; k++) {
+    fk_quat p = fk_vrng_unit_quat(&g), q = fk_vrng_unit_quat(&g), qp;
+    fk_vec3 c = fk_vec3_cross(fk_quat_im(p), fk_quat_im(q));
+    worst = fk_vmax(worst, fabs(fk_quat_norm(fk_quat_sub(fk_quat_mul(p, q), fk_quat_mul(q, p))) -
+                                2.0 * fk_vec3_norm(c)));
+    qp = fk_quat_from_parts(fk_vrng_uniform(&g, -1, 1),
+                            fk_vec3_scale(fk_quat_im(p), fk_vrng_uniform(&g, -1, 1)));
+    par = fk_vmax(par, fk_quat_norm(fk_quat_sub(fk_quat_mul(p, qp), fk_quat_mul(qp, p))));
+  }
+  r->value = fk_vmax(worst, par);
+  r->tolerance = 16 * FK_VEPS;
+  fk_vjust(r, "16 eps: two unit products 2 eps per component each (8 eps in norm "
+              "for the difference), the cross product 1 eps per component, "
+              "norms 2 eps: ~12 eps, rounded up");
+  fk_vnote(r, "general pairs: %.3g; parallel imaginary parts: |pq - qp| <= %.3g", worst,
+           par);
+}
+
+/* Ex 3: Q8 = {+-1, +-i, +-j, +-k} is a group: closed under products, with
+ * identity and inverses -- exactly (the products are 0 and +-1). */
+static void ex_3(const fk_vctx *ctx, fk_vresult *r) {
+  fk_quat Q[8];
+  int i, j, k, bad = 0;
+  (void)ctx;
+  for (i = 0; i < 4; i++) {
+    Q[i] = fk_quat_make(i == 0, i == 1, i == 2, i == 3);
+    Q[i + 4] = fk_quat_neg(Q[i]);
+  }
+  for (i = 0; i < 8; i++) {
+    int has_inverse = 0;
+    for (j = 0; j < 8; j++) {
+      fk_quat p = fk_quat_mul(Q[i], Q[j]);
+      int found = 0;
+      for (k = 0; k < 8; k++)
+        if (fk_vqdiff(p, Q[k]) == 0.0) found = 1;
+      if (!found) bad++;
+      if (fk_vqdiff(p, Q[0]) == 0.0) has_inverse = 1;
+    }
+    if (!has_inverse) bad++;
+  }
+  r->value = bad;
+  r->tolerance = 0;
+  fk_vjust(r, "0 (exact): products of 0 and +-1 are exact; value = number of "
+              "missing products or inverses");
+}
+
+/* Ex 4: P in SO(3), P^2 != I: A[x] = P - P^T gives x = 2 sin(theta) u, an
+ * axis (P x = x). P = exp(theta u), theta in [0.01, pi - 0.01]. */
+static void ex_4(const fk_vctx *ctx, fk_vresult *r) {
+  fk_vrng g;
+  size_t k;
+  double worst = 0.0, fixed = 0.0;
+  fk_vrng_init(&g, ctx, "Ex 4");
+  for (k = 0; k < ctx->trials; k++) {
+    fk_vec3 u = fk_vrng_unit_vec(&g);
+    double theta = fk_vrng_uniform(&g, 0.01, FK_PI - 0.01);
+    fk_mat3 P = fk_so3_exp(fk_vec3_scale(u, theta));
+    fk_vec3 x = fk_so3_unskew(fk_mat3_sub(P, fk_mat3_transpose(P)));
+    worst = fk_vmax(worst, fk_vec3_dist(x, fk_vec3_scale(u, 2.0 * sin(theta))));
+    fixed = fk_vmax(fixed, fk_vec3_dist(fk_mat3_mulv(P, x), x));
+  }
+  r->value = fk_vmax(worst, fixed);
+  r->tolerance = 32 * FK_VEPS;
+  fk_vjust(r, "32 eps: P's entries 8 eps (so3.h), P - P^T 16 eps + 1, the "
+              "closed form 2 sin(theta) u 2 eps; P x - x 2 x 8 eps |x| (|x| <= 2): "
+              "~19 eps, rounded up");
+}
+
+/* Ex 5: [A[x], A[y]] = A[x x y], and the Jacobi identity. */
+static fk_mat3 bracket(fk_mat3 X, fk_mat3 Y) {
+  return fk_mat3_sub(fk_mat3_mul(X, Y), fk_mat3_mul(Y, X));
+}
+
+static void ex_5(const fk_vctx *ctx, fk_vresult *r) {
+  fk_vrng g;
+  size_t k;
+  double worst = 0.0, skew = 0.0;
+  fk_vrng_init(&g, ctx, "Ex 5");
+  for (k = 0; k < ctx->trials; k++) {
+    fk_vec3 x = fk_vrng_vec(&g, 0, 1), y = fk_vrng_vec(&g, 0, 1);
+    fk_mat3 C = bracket(fk_so3_skew(x), fk_so3_skew(y));
+    worst = fk_vmax(worst, fk_vmdiff(C, fk_so3_skew(fk_vec3_cross(x, y))));
+    skew = fk_vmax(skew, fk_vmdiff(C, fk_mat3_scale(fk_mat3_transpose(C), -1.0)));
+  }
+  r->value = fk_vmax(worst, skew);
+  r->tolerance = 8 * FK_VEPS;
+  fk_vjust(r, "8 eps: |x|, |y| <= 1; XY and YX 2 eps each, their difference 1 "
+              "more, x x y 1 eps: 6 eps, rounded up");
+  fk_vnote(r, "|[X,Y] - A[x x y]| = %.3g; |[X,Y] + [X,Y]^T| = %.3g", worst, skew);
+}
+
+static void ex_5_jacobi(const fk_vctx *ctx, fk_vresult *r) {
+  fk_vrng g;
+  size_t k;
+  double worst = 0.0;
+  fk_vrng_init(&g, ctx, "Ex 5 (Jacobi)");
+  for (k = 0; k < ctx->trials; k++) {
+    fk_mat3 X = fk_so3_skew(fk_vrng_vec(&g, 0, 1)), Y = fk_so3_skew(fk_vrng_vec(&g, 0, 1));
+    fk_mat3 Z = fk_so3_skew(fk_vrng_vec(&g, 0, 1));
+    fk_mat3 J = fk_mat3_add(fk_mat3_add(bracket(X, bracket(Y, Z)), bracket(Y, bracket(Z, X))),
+                            bracket(Z, bracket(X, Y)));
+    worst = fk_vmax(worst, fk_mat3_max_abs(J));
+  }
+  r->value = worst;
+  r->tolerance = 32 * FK_VEPS;
+  fk_vjust(r, "32 eps: three double brackets of unit-size skew matrices, each "
+              "~4 x 2 eps + 2, summed: ~30 eps");
+}
+
+/* Ex 6: A with conj(A)^T A = I has |det A| = 1, and if det A = 1 then
+ * gamma = -conj(beta), delta = conj(alpha). Random unitary A: Gram-Schmidt
+ * twice on two random complex columns (the input); the claims are measured with
+ * su2.h. */
+static fk_mat2c rand_unitary(fk_vrng *g) {
+  double complex a, b, c, d, dot;
+  double n;
+  fk_mat2c A;
+  a = fk_vrng_uniform(g, -1, 1) + I * fk_vrng_uniform(g, -1, 1);
+  b = fk_vrng_uniform(g, -1, 1) + I * fk_vrng_uniform(g, -1, 1);
+  c = fk_vrng_uniform(g, -1, 1) + I * fk_vrng_uniform(g, -1, 1);
+  d = fk_vrng_uniform(g, -1, 1) + I * fk_vrng_uniform(g, -1, 1);
+  n = sqrt(creal(a * conj(a) + b * conj(b)));
+  a /= n; b /= n;
+  for (int pass = 0; pass < 2; pass++) { /* Gram-Schmidt twice: "twice is
+                                           * enough" for orthogonality to eps */
+    dot = conj(a) * c + conj(b) * d;
+    c -= dot * a; d -= dot * b;
+    n = sqrt(creal(c * conj(c) + d * conj(d)));
+    c /= n; d /= n;
+  }
+  A.m[0][0] = fk_cplx_make(creal(a), cimag(a)); A.m[0][1] = fk_cplx_make(creal(c), cimag(c));
+  A.m[1][0] = fk_cplx_make(creal(b), cimag(b)); A.m[1][1] = fk_cplx_make(creal(d), cimag(d));
+  return A;
+}
+
+static void ex_6(const fk_vctx *ctx, fk_vresult *r) {
+  fk_vrng g;
+  size_t k;
+  double modulus = 0.0, form = 0.0;
+  fk_vrng_init(&g, ctx, "Ex 6");
+  for (k = 0; k < ctx->trials; k++) {
+    fk_mat2c A = rand_unitary(&g);
+    fk_cplx det = fk_mat2c_det(A);
+    double complex w = 1.0 / (det.re + I * det.im); /* column 2 / det: det -> 1 */
+    double complex a01 = (A.m[0][1].re + I * A.m[0][1].im) * w;
+    double complex a11 = (A.m[1][1].re + I * A.m[1][1].im) * w;
+    modulus = fk_vmax(modulus, fabs(hypot(det.re, det.im) - 1.0));
+    A.m[0][1] = fk_cplx_make(creal(a01), cimag(a01));
+    A.m[1][1] = fk_cplx_make(creal(a11), cimag(a11));
+    form = fk_vmax(form, fk_su2_residual(A)); /* det 1 => gamma = -conj(beta), ... */
+  }
+  r->value = fk_vmax(modulus, form);
+  r->tolerance = 32 * FK_VEPS;
+  fk_vjust(r, "32 eps: Gram-Schmidt (twice) leaves A unitary to ~4 eps, det 4 eps, |det| "
+              "1 eps; rescaling a column by 1/det 3 eps; the SU(2) residual's "
+              "products 4 eps: ~20 eps, rounded up");
+  fk_vnote(r, "max ||det A| - 1| = %.3g; after det -> 1, max SU(2) form defect = %.3g",
+           modulus, form);
+}
+
+/* Ex 7: SU(2) is a group (products and inverses = adjoints stay in it) and
+ * q -> [[alpha, beta], [-conj(beta), conj(alpha)]] is a bijection U ->
+ * SU(2) (round trip exact), indeed an isomorphism: M(p q) = M(p) M(q). */
+static void ex_7_group(const fk_vctx *ctx, fk_vresult *r) {
+  fk_vrng g;
+  size_t k;
+  double worst = 0.0;
+  fk_vrng_init(&g, ctx, "Ex 7 (group)");
+  for (k = 0; k < ctx->trials; k++) {
+    fk_mat2c A = fk_su2_from_quat(fk_vrng_unit_quat(&g));
+    fk_mat2c B = fk_su2_from_quat(fk_vrng_unit_quat(&g));
+    worst = fk_vmax(worst, fk_su2_residual(fk_mat2c_mul(A, B)));
+    worst = fk_vmax(worst, fk_su2_residual(fk_mat2c_adjoint(A)));
+  }
+  r->value = worst;
+  r->tolerance = 16 * FK_VEPS;
+  fk_vjust(r, "16 eps: unit quaternions are unit to 2 eps, the product 4 eps per "
+              "entry, the residual's own products 4 eps: 10 eps, rounded up");
+}
+
+static void ex_7_bijection(const fk_vctx *ctx, fk_vresult *r) {
+  fk_vrng g;
+  size_t k;
+  double round = 0.0, hom = 0.0;
+  fk_vrng_init(&g, ctx, "Ex 7 (bijection)");
+  for (k = 0; k < ctx->trials; k++) {
+    fk_quat p = fk_vrng_unit_quat(&g), q = fk_vrng_unit_quat(&g);
+    fk_mat2c P = fk_su2_from_quat(p), Q = fk_su2_from_quat(q);
+    fk_quat back = fk_su2_to_quat(fk_mat2c_mul(P, Q));
+    round = fk_vmax(round, fk_vqdiff(fk_su2_to_quat(P), p));
+    hom = fk_vmax(hom, fk_vqdiff(back, fk_quat_mul(p, q)));
+  }
+  r->value = fk_vmax(round, hom);
+  r->tolerance = 8 * FK_VEPS;
+  fk_vjust(r, "8 eps: the round trip is exact (copies and signs); M(p) M(q) and "
+              "p q are the same 4-term sums up to order, 2 eps each");
+  fk_vnote(r, "round trip %.3g (exact); M(p) M(q) vs M(p q): %.3g", round, hom);
+}
+
+/* Ex 8, the "only if" half: q = q1 q2 with q1 in U_i, q2 in U_j has
+ * a d - b c = 0. (The converse is a factorisation, Euler-angle territory:
+ * it comes with euler.h.) */
+static void ex_8(const fk_vctx *ctx, fk_vresult *r) {
+  fk_vrng g;
+  size_t k;
+  double worst = 0.0;
+  fk_vrng_init(&g, ctx, "Ex 8 (only if)");
+  for (k = 0; k < ctx->trials; k++) {
+    double t1 = fk_vrng_uniform(&g, 0, 2 * FK_PI), t2 = fk_vrng_uniform(&g, 0, 2 * FK_PI);
+    fk_quat q = fk_quat_mul(fk_quat_make(cos(t1), sin(t1), 0, 0),
+                            fk_quat_make(cos(t2), 0, sin(t2), 0));
+    worst = fk_vmax(worst, fabs(q.a * q.d - q.b * q.c));
+  }
+  r->value = worst;
+  r->tolerance = 4 * FK_VEPS;
+  fk_vjust(r, "4 eps: each component of q1 q2 is a single product (the other "
+              "terms are exact zeros), so a d and b c are equal products of four "
+              "numbers in another order: ~2 eps");
+}
+
+/* Ex 11: gamma' = gamma A[x], gamma = F = [T N B], from the frame curve
+ * itself: F'(t) by the 4th-order central difference of frames F(t +- h),
+ * F(t +- 2h) (each fk_frenet at its own point), against F A[x].
+ * Derivation: with T' = v kappa N, N' = -v kappa T + v tau B, B' = -v tau N
+ * (Theorem 7.13; frenetkit's tau = (c . alpha''')/|c|^2, positive on a
+ * right-handed helix), F A[x] e_j = F (x x e_j) gives x = (tau, 0, kappa) v.
+ * The exercise prints (-tau, 0, kappa) v, which matches the opposite sign
+ * convention for torsion; the check uses the derivation's sign and reports
+ * the printed one's residual. */
+static double ex11_residual(const fk_frenet *f, const fk_mat3 *D, double tau_sign) {
+  fk_vec3 x = fk_vec3_scale(fk_vec3_make(tau_sign * f->torsion, 0.0, f->curvature), f->speed);
+  return fk_mat3_norm(fk_mat3_sub(*D, fk_mat3_mul(fk_frenet_matrix(f), fk_so3_skew(x))));
+}
+
+static void ex_11_curve(const char *name, double t0, double t1, double h, fk_vresult *r) {
+  const fk_curve *c = fk_catalog_find(name);
+  double p[FK_CURVE_MAX_PARAMS], worst = 0.0, err = 0.0, printed = 0.0;
+  int i, j;
+  if (!c) {
+    r->error = 1;
+    return;
+  }
+  fk_curve_default_params(c, p);
+  for (i = 0; i < EX11_SAMPLES; i++) {
+    double t = t0 + (t1 - t0) * ((double)i + 0.5) / EX11_SAMPLES;
+    static const double w4[5] = {1.0 / 12, -8.0 / 12, 0, 8.0 / 12, -1.0 / 12};
+    static const double w2[5] = {0, -0.5, 0, 0.5, 0};
+    fk_frenet f[5];
+    fk_mat3 D4, D2;
+    double eF = 0.0, ex, bound, res;
+    for (j = 0; j < 5; j++) {
+      if (fk_vframe_at(c->alpha, p, t + (j - 2) * h, &f[j])) {
+        r->error = 1;
+        fk_vnote(r, "%s: no frame at t = %.17g", name, t + (j - 2) * h);
+        return;
+      }
+      eF = fk_vmax(eF, fk_vframe_error(&f[j]));
+    }
+    D4 = D2 = fk_mat3_scale(fk_mat3_identity(), 0.0);
+    for (j = 0; j < 5; j++) {
+      D4 = fk_mat3_add(D4, fk_mat3_scale(fk_frenet_matrix(&f[j]), w4[j] / h));
+      D2 = fk_mat3_add(D2, fk_mat3_scale(fk_frenet_matrix(&f[j]), w2[j] / h));
+    }
+    /* the error budget of F' = D4 and of F A[x]:
+     *   rounding of D4: (sum |w4|) eF / h = 1.5 eF / h;
+     *   truncation of D4: h^4/30 |F^(5)| <= |D4 - D2| (the 2nd-order
+     *   difference's error, h^2/6 |F'''|, dominates it by 5 h^-2 |F'''| /
+     *   |F^(5)|, large at these steps), plus D2's rounding eF / h;
+     *   F A[x]: |A[x]| <= sqrt2 |x| times eF, plus F times the error of x,
+     *   v (kappa_err + tau_err) + (kappa + |tau|) speed_err. */
+    ex = f[2].speed * (f[2].curvature_error + f[2].torsion_error) +
+         (f[2].curvature + fabs(f[2].torsion)) * f[2].speed_error;
+    bound = 2.5 * eF / h + fk_mat3_norm(fk_mat3_sub(D4, D2)) +
+            sqrt(2.0) * f[2].speed * hypot(f[2].curvature, f[2].torsion) * eF +
+            sqrt(2.0) * ex;
+    res = ex11_residual(&f[2], &D4, 1.0);
+    worst = fk_vmax(worst, res / bound);
+    err = fk_vmax(err, res);
+    printed = fk_vmax(printed, ex11_residual(&f[2], &D4, -1.0));
+  }
+  r->value = worst;
+  r->tolerance = 1.0;
+  fk_vjust(r, "value = max over %d points of |D4 F - F A[x]| / bound, bound = "
+              "rounding 2.5 eF/h (eF = the frames' bars, h = %g) + truncation "
+              "|D4 - D2| (the 2nd-order difference's error dominates the "
+              "4th's) + |A[x]| eF + sqrt2 |x error| (kappa, tau, v bars)",
+           EX11_SAMPLES, h);
+  fk_vnote(r, "%s on [%g, %g]: max |F' - F A[x]| = %.3g with x = (tau, 0, kappa) v; "
+              "with the printed (-tau, 0, kappa) v: %.3g",
+           name, t0, t1, err, printed);
+}
+
+static void ex_11_helix(const fk_vctx *ctx, fk_vresult *r) {
+  (void)ctx;
+  ex_11_curve("helix", 0.0, 2 * FK_PI, 1e-2, r);
+}
+static void ex_11_cubic(const fk_vctx *ctx, fk_vresult *r) {
+  (void)ctx;
+  ex_11_curve("twisted_cubic", -2.0, 2.0, 1e-3, r);
+}
+static void ex_11_viviani(const fk_vctx *ctx, fk_vresult *r) {
+  (void)ctx;
+  ex_11_curve("viviani", 0.0, 4 * FK_PI, 1e-2, r);
+}
+
+/* Ex 12: SO(3) <-> RP^3: q and -q give the same R[q] (exactly: every entry
+ * of (23.32) is a product of two components), and R[q] determines q up to
+ * sign (fk_quat_from_mat3 returns +-q). */
+static void ex_12_sign(const fk_vctx *ctx, fk_vresult *r) {
+  fk_vrng g;
+  size_t k;
+  double worst = 0.0;
+  fk_vrng_init(&g, ctx, "Ex 12 (q, -q)");
+  for (k = 0; k < ctx->trials; k++) {
+    fk_quat q = fk_vrng_unit_quat(&g);
+    worst = fk_vmax(worst, fk_vmdiff(fk_quat_to_mat3(q), fk_quat_to_mat3(fk_quat_neg(q))));
+  }
+  r->value = worst;
+  r->tolerance = 0.0;
+  fk_vjust(r, "0 (exact): negating q changes no product of two components, and "
+              "the power-of-two prescaling is the same");
+}
+
+static void ex_12_injective(const fk_vctx *ctx, fk_vresult *r) {
+  fk_vrng g;
+  size_t k;
+  double worst = 0.0;
+  fk_vrng_init(&g, ctx, "Ex 12 (injective)");
+  for (k = 0; k < ctx->trials; k++) {
+    fk_quat q = fk_vrng_unit_quat(&g), p = fk_quat_from_mat3(fk_quat_to_mat3(q));
+    worst = fk_vmax(worst, fmin(fk_vqdiff(p, q), fk_vqdiff(p, fk_quat_neg(q))));
+  }
+  r->value = worst;
+  r->tolerance = 16 * FK_VEPS;
+  fk_vjust(r, "16 eps: R[q] 4 eps per entry; Shepperd's largest pivot divides "
+              "by >= 2 (quat.h), ~2 eps + the entries' 4 eps / 2 per component, "
+              "and the normalisation 2 eps: ~8 eps, doubled");
+}
+
+const fk_vcheck fk_verify_23_8[] = {
+    {"Ex 1(a)", "A[x]^3 = -|x|^2 A[x]", 1, ex_1a},
+    {"Ex 1(b)", "A[x]^2 = x x^T - |x|^2 I", 1, ex_1b},
+    {"Ex 2", "pq - qp = 2 Im p x Im q: commute iff parallel", 1, ex_2},
+    {"Ex 3", "Q8 = {+-1, +-i, +-j, +-k} is a group", 0, ex_3},
+    {"Ex 4", "A[x] = P - P^T gives the axis of P", 1, ex_4},
+    {"Ex 5", "[A[x], A[y]] = A[x x y], skew", 1, ex_5},
+    {"Ex 5 (Jacobi)", "Jacobi identity for skew 3x3 matrices", 1, ex_5_jacobi},
+    {"Ex 6", "unitary 2x2: |det| = 1; det 1 gives [[a, b], [-b*, a*]]", 1, ex_6},
+    {"Ex 7 (group)", "SU(2) is closed under products and inverses", 1, ex_7_group},
+    {"Ex 7 (bijection)", "SU(2) <-> U, bijective and multiplicative", 1, ex_7_bijection},
+    {"Ex 8 (only if)", "q1 q2 with q1 in U_i, q2 in U_j has ad - bc = 0", 1, ex_8},
+    {"Ex 11 (helix)", "F' = F A[x], x = (tau, 0, kappa) v, along the helix", 0, ex_11_helix},
+    {"Ex 11 (twisted cubic)", "F' = F A[x] along the twisted cubic", 0, ex_11_cubic},
+    {"Ex 11 (Viviani)", "F' = F A[x] along Viviani's curve", 0, ex_11_viviani},
+    {"Ex 12 (q, -q)", "q and -q give the same R[q]", 1, ex_12_sign},
+    {"Ex 12 (injective)", "R[q] determines q up to sign", 1, ex_12_injective},
+};
+const size_t fk_verify_23_8_n = sizeof fk_verify_23_8 / sizeof fk_verify_23_8[0];
