@@ -22,7 +22,8 @@
  *   closed rotation curve apart (section 23.5, Exercise 12);
  *   the rotation vector x_i = log F_i in B3(pi) (Corollary 23.14).
  * Degenerate samples (frenet.h) carry zeros in N, B, quaternion, rotation
- * vector and torsion, and degenerate = 1; the lift skips them.
+ * vector, Darboux vector and torsion, and degenerate = 1; the lift skips
+ * them.
  *
  * Step: one step h for the whole curve, fk_diff_step of the median scale
  * over 17 pilot points. When h is at least four sample spacings, it is
@@ -73,6 +74,10 @@ typedef struct fk_frames {
   double *speed, *arclength;
   fk_quat *quaternion;
   fk_vec3 *rotation_vector;
+  fk_vec3 *darboux; /* tau T + kappa B: the frame's angular velocity per unit
+                       arclength (T' = w x T, N' = w x N, B' = w x B with ' =
+                       d/ds); Exercise 11's x = (tau, 0, kappa) v is v times it
+                       in the frame's own coordinates */
   unsigned char *degenerate;
   /* summary */
   size_t degenerate_count;

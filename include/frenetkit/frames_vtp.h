@@ -12,7 +12,8 @@
  * the point arrays (Float64 unless noted)
  *   t, T, N, B, curvature, torsion, curvature_error, torsion_error, speed,
  *   arclength, quaternion (4: a b c d, scalar first), rotation_vector,
- *   degenerate (UInt8: 1 where the frame is undefined),
+ *   darboux (tau T + kappa B), degenerate (UInt8: 1 where the frame is
+ *   undefined),
  * N being the active Normals. The tube (tube.h) is triangle strips in
  * single precision with outward Normals and the scalar arrays t, curvature,
  * torsion, curvature_error, torsion_error, speed, arclength (Float32), the

@@ -47,8 +47,10 @@ fk_iquat fk_iquat_mul(fk_iquat p, fk_iquat q);
 fk_iquat fk_iquat_conj(fk_iquat q);
 
 /* |q|^2 = a^2 + b^2 + c^2 + d^2, exact for components up to 2^30. By
- * (23.21), norm2(p q) = norm2(p) norm2(q), exact for components up to 2^15
- * (so that the product stays below 2^62). */
+ * (23.21), norm2(p q) = norm2(p) norm2(q): both sides are exact for
+ * components of p and q up to 2^14 (those of p q are then below 2^30, and
+ * every square sum below 2^62). Regression: components up to 2^15 made
+ * norm2(p q) overflow (found by UBSan in verify's (23.21)). */
 long long fk_iquat_norm2(fk_iquat q);
 
 /* floor(sqrt(n)) exactly, for 0 <= n <= 2^62 (a double estimate corrected

@@ -13,6 +13,7 @@
 #include "frenetkit/frenet.h"
 #include "frenetkit/quat.h"
 #include "frenetkit/so3.h"
+#include "frenetkit/vec3.h"
 
 #define PILOTS 17
 /* Pilot steps further apart than this ratio mean the curve's scale varies
@@ -26,7 +27,8 @@ void fk_frames_free(fk_frames *f) {
   free(f->t); free(f->point); free(f->T); free(f->N); free(f->B);
   free(f->curvature); free(f->torsion); free(f->curvature_error);
   free(f->torsion_error); free(f->speed); free(f->arclength);
-  free(f->quaternion); free(f->rotation_vector); free(f->degenerate);
+  free(f->quaternion); free(f->rotation_vector); free(f->darboux);
+  free(f->degenerate);
   memset(f, 0, sizeof *f);
 }
 
@@ -46,10 +48,11 @@ static int frames_alloc(fk_frames *f, size_t n) {
   f->arclength = malloc(n * sizeof *f->arclength);
   f->quaternion = malloc(n * sizeof *f->quaternion);
   f->rotation_vector = malloc(n * sizeof *f->rotation_vector);
+  f->darboux = malloc(n * sizeof *f->darboux);
   f->degenerate = malloc(n * sizeof *f->degenerate);
   if (f->t && f->point && f->T && f->N && f->B && f->curvature && f->torsion &&
       f->curvature_error && f->torsion_error && f->speed && f->arclength &&
-      f->quaternion && f->rotation_vector && f->degenerate)
+      f->quaternion && f->rotation_vector && f->darboux && f->degenerate)
     return 0;
   fk_frames_free(f);
   return -1;
@@ -155,6 +158,7 @@ static void store(chunk *c, long i, const fk_jet *jet, fk_quat *last_q,
     c->degenerate_count++;
     f->quaternion[i] = (fk_quat){0, 0, 0, 0};
     f->rotation_vector[i] = zero;
+    f->darboux[i] = zero;
     return;
   }
   fk_mat3 F = fk_frenet_matrix(&fr);
@@ -164,6 +168,7 @@ static void store(chunk *c, long i, const fk_jet *jet, fk_quat *last_q,
   if (*have_last && fk_quat_dot(q, *last_q) < 0.0) q = fk_quat_neg(q);
   f->quaternion[i] = q;
   f->rotation_vector[i] = fk_quat_to_rotvec(q);
+  f->darboux[i] = fk_vec3_add(fk_vec3_scale(fr.T, fr.torsion), fk_vec3_scale(fr.B, fr.curvature));
   *last_q = q;
   *have_last = 1;
 }

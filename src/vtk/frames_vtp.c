@@ -48,7 +48,7 @@ static const array_slot curve_arrays[] = {
     SLOT("curvature_error", 1, curvature_error),
     SLOT("torsion_error", 1, torsion_error), SLOT("speed", 1, speed),
     SLOT("arclength", 1, arclength), SLOT("quaternion", 4, quaternion),
-    SLOT("rotation_vector", 3, rotation_vector)};
+    SLOT("rotation_vector", 3, rotation_vector), SLOT("darboux", 3, darboux)};
 #define NSLOTS (sizeof curve_arrays / sizeof curve_arrays[0])
 
 static void **slot_of(fk_frames *f, const array_slot *s) {

@@ -12,7 +12,7 @@ fetches the data (servermanager.Fetch) and checks:
     * point arrays with exactly these names and component counts:
       t 1, T 3, N 3, B 3, curvature 1, torsion 1, curvature_error 1,
       torsion_error 1, speed 1, arclength 1, quaternion 4 (a b c d, scalar
-      first), rotation_vector 3, degenerate 1 (unsigned char or int);
+      first), rotation_vector 3, darboux 3, degenerate 1 (unsigned char or int);
       (--allow-extra-arrays accepts further arrays besides these);
     * every array has one tuple per point; no NaN/inf in points or arrays;
     * N is the active Normals;
@@ -74,7 +74,7 @@ BG_SLACK = 2
 
 CURVE_ARRAYS = [("t", 1), ("T", 3), ("N", 3), ("B", 3), ("curvature", 1), ("torsion", 1),
                 ("curvature_error", 1), ("torsion_error", 1), ("speed", 1), ("arclength", 1),
-                ("quaternion", 4), ("rotation_vector", 3), ("degenerate", 1)]
+                ("quaternion", 4), ("rotation_vector", 3), ("darboux", 3), ("degenerate", 1)]
 TUBE_SCALARS = ["t", "curvature", "torsion", "curvature_error", "torsion_error", "speed",
                 "arclength"]
 BACKGROUND = (1.0, 1.0, 1.0)  # white; the scalar bar text is set to black
@@ -261,6 +261,13 @@ def check_curve(ck, path, allow_extra):
              f"|exp(rotation_vector) - F| = {m:.3g} > {TOL_ROTVEC:g} at point {reg[i]}")
     m, i = worst(np.linalg.norm(rv, axis=1))
     ck.check(m <= ROTVEC_MAX, where, f"|rotation_vector| = {m!r} > pi at point {reg[i]}")
+    # The Darboux vector tau T + kappa B, from the file's own arrays: a few
+    # eps of |tau| + |kappa|.
+    k, tau = v["curvature"][reg], v["torsion"][reg]
+    w = tau * v["T"][reg] + k * v["B"][reg]
+    e = np.linalg.norm(v["darboux"][reg] - w, axis=1) / np.maximum(1, np.abs(k) + np.abs(tau))[:, 0]
+    m, i = worst(e)
+    ck.check(m <= TOL_ORTHO, where, f"darboux differs from tau T + kappa B by {m:.3g} at point {reg[i]}")
 
 
 def check_tube(ck, path, png_path):

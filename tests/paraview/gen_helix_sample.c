@@ -91,7 +91,7 @@ int main(int argc, char **argv)
     fk_vtk_compression comp = FK_VTK_ZLIB;
     const double w = sqrt(HA * HA + HC * HC);
     fk_vtk_poly *line, *tube;
-    double *x, *t, *T, *N, *B, *kap, *tau, *kerr, *terr, *speed, *arc, *q, *rv;
+    double *x, *t, *T, *N, *B, *kap, *tau, *kerr, *terr, *speed, *arc, *q, *rv, *dv;
     unsigned char *deg;
     double *tx, *tn, *tt, *tk, *tq, *tke, *tte, *tsp, *tarc;
     int64_t *off, *con;
@@ -131,8 +131,9 @@ int main(int argc, char **argv)
     arc = fk_vtk_poly_array_f64(line, "arclength", 1);
     q = fk_vtk_poly_array_f64(line, "quaternion", 4);
     rv = fk_vtk_poly_array_f64(line, "rotation_vector", 3);
+    dv = fk_vtk_poly_array_f64(line, "darboux", 3);
     deg = fk_vtk_poly_array_u8(line, "degenerate", 1);
-    if (!(t && T && N && B && kap && tau && kerr && terr && speed && arc && q && rv && deg))
+    if (!(t && T && N && B && kap && tau && kerr && terr && speed && arc && q && rv && dv && deg))
         return fail(line, "arrays");
     for (i = 0; i < NSAMP; i++) {
         double ti = 4 * PI * i / (NSAMP - 1), s = sin(ti), c = cos(ti), F[3][3];
@@ -152,6 +153,8 @@ int main(int argc, char **argv)
         kap[i] = HA / (w * w);
         tau[i] = HC / (w * w);
         kerr[i] = terr[i] = 0;
+        for (j = 0; j < 3; j++) /* the Darboux vector tau T + kappa B */
+            dv[3 * i + j] = tau[i] * T[3 * i + j] + kap[i] * B[3 * i + j];
         speed[i] = w;
         arc[i] = w * ti;
         deg[i] = 0;

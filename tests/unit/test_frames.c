@@ -134,6 +134,14 @@ static void test_helix(void) {
   check_so3(&f);
   double w = sqrt(A * A + C * C);
   for (size_t i = 0; i < f.n; i++) {
+    /* Darboux vector tau T + kappa B = (c T + a B) / w^2 = (0, 0, 1/w): the
+     * circular helix's frame turns about its axis at 1/w per unit length. */
+    /* Its error is at most tau's and kappa's bars (T, B unit to 1e-15),
+     * plus their frames' error times kappa + tau ~1e-12. */
+    double bar = f.torsion_error[i] + f.curvature_error[i] + 1e-12;
+    CHECK_NEAR(f.darboux[i].x, 0, bar);
+    CHECK_NEAR(f.darboux[i].y, 0, bar);
+    CHECK_NEAR(f.darboux[i].z, 1 / w, bar);
     CHECK_REL(f.speed[i], w, 1e-12);
     /* arclength: exact integrand, so only the speed's 1e-12 error, summed */
     CHECK_NEAR(f.arclength[i], w * f.t[i], 1e-11);

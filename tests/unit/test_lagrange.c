@@ -60,11 +60,11 @@ int main(void) {
     CHECK(fk_iquat_conj(p).b == -1 && fk_iquat_conj(p).a == 1);
   }
 
-  for (k = 0; k < 100000; k++) { /* (23.21), components up to 2^15 */
-    fk_iquat p = fk_iquat_make(rint_(-32768, 32768), rint_(-32768, 32768),
-                               rint_(-32768, 32768), rint_(-32768, 32768));
-    fk_iquat q = fk_iquat_make(rint_(-32768, 32768), rint_(-32768, 32768),
-                               rint_(-32768, 32768), rint_(-32768, 32768));
+  for (k = 0; k < 100000; k++) { /* (23.21), components up to 2^14 (lagrange.h) */
+    fk_iquat p = fk_iquat_make(rint_(-16384, 16384), rint_(-16384, 16384),
+                               rint_(-16384, 16384), rint_(-16384, 16384));
+    fk_iquat q = fk_iquat_make(rint_(-16384, 16384), rint_(-16384, 16384),
+                               rint_(-16384, 16384), rint_(-16384, 16384));
     CHECK(fk_iquat_norm2(fk_iquat_mul(p, q)) == fk_iquat_norm2(p) * fk_iquat_norm2(q));
   }
 

@@ -134,15 +134,16 @@ static void eq_23_21(const fk_vctx *ctx, fk_vresult *r) {
   for (k = 0; k < ctx->trials; k++) {
     long long c[8];
     int i;
-    for (i = 0; i < 8; i++) c[i] = (long long)floor(fk_vrng_uniform(&g, -32768.0, 32769.0));
+    for (i = 0; i < 8; i++) c[i] = (long long)floor(fk_vrng_uniform(&g, -16384.0, 16385.0));
     fk_iquat p = fk_iquat_make(c[0], c[1], c[2], c[3]);
     fk_iquat q = fk_iquat_make(c[4], c[5], c[6], c[7]);
     if (fk_iquat_norm2(fk_iquat_mul(p, q)) != fk_iquat_norm2(p) * fk_iquat_norm2(q)) bad++;
   }
   r->value = (double)bad;
   r->tolerance = 0.0;
-  fk_vjust(r, "0 (exact): integer components |c| <= 2^15, so every product "
-              "stays below 2^62 (lagrange.h); value = number of failures");
+  fk_vjust(r, "0 (exact): integer components |c| <= 2^14, so the components of p q "
+              "stay below 2^30 and every norm below 2^62 (lagrange.h); value = number "
+              "of failures");
 }
 
 /* Theorem 23.9: every n <= FOUR_SQUARES_BOUND is a^2 + b^2 + c^2 + d^2. */
