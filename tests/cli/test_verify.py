@@ -25,6 +25,11 @@ REQUIRED = ("Lemma 23.2", "(23.9)", "Lemma 23.3", "Thm 23.4(i)", "Thm 23.4(ii)",
             "Ex 7 (bijection)", "Ex 11 (helix)", "Ex 11 (twisted cubic)",
             "Ex 11 (Viviani)", "Ex 12 (q, -q)", "Ex 12 (injective)",
             "Lemma 23.19", "Lemma 23.19 (2:1)")
+# ... and the ones that came with euler.h and rotation_curve.h.
+REQUIRED += ("Def 23.16(i)", "Def 23.16(ii)", "(23.38)", "(23.39)",
+             "Fig 23.6 (ends)", "Fig 23.6 (continuity)", "Fig 23.6 (class)",
+             "Fig 23.6 (one turn)", "(23.40)", "Thm 23.17(i)", "Thm 23.17(ii)",
+             "Lemma 23.18", "Sec 23.6 gimbal lock", "Ex 8 (if)", "Ex 8 (only if)")
 
 
 def fail(msg):

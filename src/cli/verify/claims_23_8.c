@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "frenetkit/curve.h"
+#include "frenetkit/euler.h"
 #include "frenetkit/frenet.h"
 #include "frenetkit/mat3.h"
 #include "frenetkit/quat.h"
@@ -260,24 +261,79 @@ static void ex_7_bijection(const fk_vctx *ctx, fk_vresult *r) {
 }
 
 /* Ex 8, the "only if" half: q = q1 q2 with q1 in U_i, q2 in U_j has
- * a d - b c = 0. (The converse is a factorisation, Euler-angle territory:
- * it comes with euler.h.) */
+ * a d - b c = 0, measured by hand and by fk_euler_factor_ij's defect
+ * (ad - bc)/|q|^2. The converse is "Ex 8 (if)". */
 static void ex_8(const fk_vctx *ctx, fk_vresult *r) {
   fk_vrng g;
   size_t k;
-  double worst = 0.0;
+  double worst = 0.0, lib = 0.0;
   fk_vrng_init(&g, ctx, "Ex 8 (only if)");
   for (k = 0; k < ctx->trials; k++) {
     double t1 = fk_vrng_uniform(&g, 0, 2 * FK_PI), t2 = fk_vrng_uniform(&g, 0, 2 * FK_PI);
     fk_quat q = fk_quat_mul(fk_quat_make(cos(t1), sin(t1), 0, 0),
                             fk_quat_make(cos(t2), 0, sin(t2), 0));
     worst = fk_vmax(worst, fabs(q.a * q.d - q.b * q.c));
+    lib = fk_vmax(lib, fabs(fk_euler_factor_ij(q, NULL)));
   }
-  r->value = worst;
+  r->value = fk_vmax(worst, lib);
   r->tolerance = 4 * FK_VEPS;
   fk_vjust(r, "4 eps: each component of q1 q2 is a single product (the other "
               "terms are exact zeros), so a d and b c are equal products of four "
-              "numbers in another order: ~2 eps");
+              "numbers in another order: ~2 eps; divided by |q|^2 = 1 +- 2 eps");
+  fk_vnote(r, "max |ad - bc| by hand %.3g; fk_euler_factor_ij's defect %.3g", worst, lib);
+}
+
+/* Ex 8, the "if" half: a unit q with ad - bc = 0 is q1 q2 with q1 in U_i,
+ * q2 in U_j (fk_euler_factor_ij). Inputs with ad = bc built without the
+ * product: random a, b, c (|a| >= 0.1), d = bc/a, normalised; plus the
+ * edge cases 1, i, j, k, -1, j + k (a = b = 0) and (1 + i)(1 + j)/2.
+ * Measured: the reported defect, each factor's distance from its circle
+ * (off components, | |f| - 1 |) and |q1 q2 - q| per component. And, for
+ * contrast, random q with |ad - bc| >= 0.1 (which by the "only if" half
+ * have no such factorisation): the library's defect must be their
+ * (ad - bc)/|q|^2, not 0 (reported in the note, part of the value). */
+static void ex_8_if(const fk_vctx *ctx, fk_vresult *r) {
+  static const double edge[7][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1},
+                                    {-1, 0, 0, 0}, {0, 0, 0.6, 0.8}, {0.5, 0.5, 0.5, 0.5}};
+  fk_vrng g;
+  size_t k;
+  double defect = 0.0, circ = 0.0, prod = 0.0, contrast = 0.0;
+  fk_vrng_init(&g, ctx, "Ex 8 (if)");
+  for (k = 0; k < ctx->trials + 7; k++) {
+    fk_quat q, f[2], p;
+    double d;
+    if (k < 7) {
+      q = fk_quat_make(edge[k][0], edge[k][1], edge[k][2], edge[k][3]);
+    } else {
+      double a, b, c;
+      do a = fk_vrng_uniform(&g, -1, 1);
+      while (fabs(a) < 0.1);
+      b = fk_vrng_uniform(&g, -1, 1);
+      c = fk_vrng_uniform(&g, -1, 1);
+      (void)fk_quat_unit(fk_quat_make(a, b, c, b * c / a), &q);
+    }
+    d = fk_euler_factor_ij(q, f);
+    defect = fk_vmax(defect, fabs(d));
+    circ = fk_vmax(circ, fk_vmax(fabs(f[0].c), fabs(f[0].d)));
+    circ = fk_vmax(circ, fk_vmax(fabs(f[1].b), fabs(f[1].d)));
+    circ = fk_vmax(circ, fk_vmax(fabs(fk_quat_norm(f[0]) - 1), fabs(fk_quat_norm(f[1]) - 1)));
+    prod = fk_vmax(prod, fk_vqdiff(fk_quat_mul(f[0], f[1]), q));
+    /* contrast: a generic q is not such a product */
+    do p = fk_vrng_unit_quat(&g);
+    while (fabs(p.a * p.d - p.b * p.c) < 0.1);
+    contrast = fk_vmax(contrast, fabs(fk_euler_factor_ij(p, NULL) - (p.a * p.d - p.b * p.c)));
+  }
+  r->value = fk_vmax(fk_vmax(defect, circ), fk_vmax(prod, contrast));
+  r->tolerance = 16 * FK_VEPS;
+  fk_vjust(r, "16 eps: the inputs have ad - bc ~2 eps after d = bc/a and the "
+              "normalisation (2 eps), so q is within ~2 eps of a factorable "
+              "one; the factors are normalised rows (2 eps), the product "
+              "~4 eps (euler.h), together ~8 eps, doubled; the off components "
+              "are exact zeros");
+  fk_vnote(r, "%zu random + 7 edge cases: max |defect| %.3g, factor off its "
+              "circle %.3g, |q1 q2 - q| %.3g; generic q (|ad - bc| >= 0.1): "
+              "library defect vs (ad - bc) %.3g",
+           ctx->trials, defect, circ, prod, contrast);
 }
 
 /* Ex 11: gamma' = gamma A[x], gamma = F = [T N B], from the frame curve
@@ -410,6 +466,7 @@ const fk_vcheck fk_verify_23_8[] = {
     {"Ex 6", "unitary 2x2: |det| = 1; det 1 gives [[a, b], [-b*, a*]]", 1, ex_6},
     {"Ex 7 (group)", "SU(2) is closed under products and inverses", 1, ex_7_group},
     {"Ex 7 (bijection)", "SU(2) <-> U, bijective and multiplicative", 1, ex_7_bijection},
+    {"Ex 8 (if)", "ad - bc = 0 gives q = q1 q2, q1 in U_i, q2 in U_j", 1, ex_8_if},
     {"Ex 8 (only if)", "q1 q2 with q1 in U_i, q2 in U_j has ad - bc = 0", 1, ex_8},
     {"Ex 11 (helix)", "F' = F A[x], x = (tau, 0, kappa) v, along the helix", 0, ex_11_helix},
     {"Ex 11 (twisted cubic)", "F' = F A[x] along the twisted cubic", 0, ex_11_cubic},

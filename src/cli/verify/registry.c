@@ -6,8 +6,8 @@
 static const struct { const fk_vcheck *table; const size_t *n; } sections[] = {
     {fk_verify_23_1, &fk_verify_23_1_n}, {fk_verify_23_2, &fk_verify_23_2_n},
     {fk_verify_23_3, &fk_verify_23_3_n}, {fk_verify_23_4, &fk_verify_23_4_n},
-    {fk_verify_23_5, &fk_verify_23_5_n}, {fk_verify_23_7, &fk_verify_23_7_n},
-    {fk_verify_23_8, &fk_verify_23_8_n},
+    {fk_verify_23_5, &fk_verify_23_5_n}, {fk_verify_23_6, &fk_verify_23_6_n},
+    {fk_verify_23_7, &fk_verify_23_7_n}, {fk_verify_23_8, &fk_verify_23_8_n},
 };
 
 size_t fk_verify_count(void) {

@@ -72,9 +72,11 @@ const fk_vcheck *fk_verify_find(const char *id);
 
 /* The section tables (claims_23_*.c). */
 extern const fk_vcheck fk_verify_23_1[], fk_verify_23_2[], fk_verify_23_3[],
-    fk_verify_23_4[], fk_verify_23_5[], fk_verify_23_7[], fk_verify_23_8[];
+    fk_verify_23_4[], fk_verify_23_5[], fk_verify_23_6[], fk_verify_23_7[],
+    fk_verify_23_8[];
 extern const size_t fk_verify_23_1_n, fk_verify_23_2_n, fk_verify_23_3_n,
-    fk_verify_23_4_n, fk_verify_23_5_n, fk_verify_23_7_n, fk_verify_23_8_n;
+    fk_verify_23_4_n, fk_verify_23_5_n, fk_verify_23_6_n, fk_verify_23_7_n,
+    fk_verify_23_8_n;
 
 /* ---- helpers shared by the checks (common.c) ---------------------------- */
 
