@@ -3,6 +3,7 @@
  *
  *   fk_closure fk_frames_closure(const fk_frames *f);
  *   int fk_lift_closed(fk_quat q_first, fk_quat q_last);
+ *   double fk_lift_max_step(const fk_quat *q, size_t n);
  *   fk_status fk_limit_table(fk_alpha_fn alpha, const void *ctx, int order,
  *                            fk_vec3 N_inf, fk_vec3 B_inf, const double *t,
  *                            size_t n, fk_limit_row *rows);
@@ -30,14 +31,26 @@ typedef struct fk_closure {
   double frame_gap;   /* |F(t1) - F(t0)|, Frobenius norm; 0 if undefined */
   fk_vec3 point_gap;  /* alpha(t1) - alpha(t0) */
   int rotation_closed; /* frame_gap <= FK_CLOSED_FRAME_GAP */
-  int lift_closed;    /* for closed rotation curves: q(t1) = +q(t0), i.e. the
-                         loop is null-homotopic in SO(3) (section 23.5);
-                         0 when it ends at -q(t0) or is not closed */
+  double max_step;    /* largest rotation angle between consecutive regular
+                         frames (radians) */
+  int lift_defined;   /* max_step < pi/2: consecutive samples are close
+                         enough for the sign-continuous lift to follow the
+                         frame (a jump, as across an inflection between
+                         samples, or too few samples, makes it meaningless) */
+  int lift_closed;    /* for closed rotation curves with a defined lift:
+                         q(t1) = +q(t0), i.e. the loop is null-homotopic in
+                         SO(3) (section 23.5); 0 otherwise */
 } fk_closure;
 
-/* Closure of the sampled curve: for a periodic curve sampled over whole
- * periods the frame gap is ~0 while the point gap is the translation
- * (the helix: (0, 0, 2 pi c), section 23.7). */
+/* The largest rotation angle between consecutive nonzero quaternions of
+ * q[0..n-1] (zeros, the degenerate samples, are skipped): 2 atan2(|Im r|,
+ * |Re r|) with r = conj(q_i) q_j, accurate to a few eps. 0 if fewer than
+ * two are nonzero. */
+double fk_lift_max_step(const fk_quat *q, size_t n);
+
+/* Closure of the sampled curve (f->n >= 2): for a periodic curve sampled
+ * over whole periods the frame gap is ~0 while the point gap is the
+ * translation (the helix: (0, 0, 2 pi c), section 23.7). */
 fk_closure fk_frames_closure(const fk_frames *f);
 
 /* 1 if the sign-continuous lift returns to its start (q_last . q_first > 0),

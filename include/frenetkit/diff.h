@@ -8,6 +8,7 @@
  *                        fk_jet *out);
  *   void   fk_diff_bound(const fk_diff *d, fk_jet *jet, fk_vec3 noise);
  *   fk_vec3 fk_diff_pool_noise(const fk_jet *jets, size_t n);
+ *   fk_vec3 fk_diff_pool_two(fk_vec3 a, size_t na, fk_vec3 b, size_t nb);
  *   int    fk_diff_at(const fk_diff *d, fk_alpha_fn alpha, const void *ctx,
  *                     double t, double h, fk_jet *out);
  *   double fk_diff_scale(const fk_jet *pilot, double t);
@@ -111,8 +112,13 @@ void fk_diff_apply(const fk_diff *d, const fk_vec3 *centre, long stride,
  * fk_diff_pool_noise of the jet and its neighbours. */
 void fk_diff_bound(const fk_diff *d, fk_jet *jet, fk_vec3 sigma);
 
-/* The root mean square of the jets' noise samples, per component. */
+/* The root mean square of the jets' noise samples, per component (scaled:
+ * no overflow for any finite noise); 0 for n = 0. */
 fk_vec3 fk_diff_pool_noise(const fk_jet *jets, size_t n);
+
+/* The pooled level of two groups: the root mean square of na values whose
+ * rms is a and nb values whose rms is b, per component. */
+fk_vec3 fk_diff_pool_two(fk_vec3 a, size_t na, fk_vec3 b, size_t nb);
 
 /* Evaluate alpha on the stencil at t and apply, with the noise pooled over
  * 16 stencils shifted by fractions of h (16 (2R + 1) evaluations). Returns

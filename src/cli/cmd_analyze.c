@@ -9,6 +9,7 @@
 #include "frenetkit/frames.h"
 #include "frenetkit/frames_vtp.h"
 #include "frenetkit/tube.h"
+#include "frenetkit/vec3.h"
 #include "curve_options.h"
 #include "outset.h"
 #include "rotation_files.h"
@@ -90,8 +91,7 @@ static double default_radius(const fk_frames *f) {
     lo.x = fmin(lo.x, p.x); lo.y = fmin(lo.y, p.y); lo.z = fmin(lo.z, p.z);
     hi.x = fmax(hi.x, p.x); hi.y = fmax(hi.y, p.y); hi.z = fmax(hi.z, p.z);
   }
-  double d = sqrt((hi.x - lo.x) * (hi.x - lo.x) + (hi.y - lo.y) * (hi.y - lo.y) +
-                  (hi.z - lo.z) * (hi.z - lo.z));
+  double d = fk_vec3_dist(hi, lo); /* scaled: no overflow */
   return d > 0 ? d / 50.0 : 1.0;
 }
 
@@ -172,12 +172,12 @@ int fk_cmd_analyze(int argc, char **argv) {
   for (int i = 0; i < 3; i++) r.files[r.nfiles++] = out.final_path[i];
   double radius = o.radius > 0 ? o.radius : default_radius(&f);
   if (fk_vtk_poly_write(curve_poly, curve_tmp, o.c.compression, 0) != FK_VTK_OK) {
-    fk_cli_error("%s", fk_vtk_poly_error(curve_poly));
+    fk_outset_error(&out, fk_vtk_poly_error(curve_poly));
     goto done;
   }
   if (fk_frames_write_tube(&f, radius, (int)o.sides, tube_tmp, o.c.compression,
                            err, sizeof err)) {
-    fk_cli_error("%s", err);
+    fk_outset_error(&out, err);
     goto done;
   }
   if (fk_write_rotation_files(&out, o.c.dir, o.c.name, f.quaternion, f.t, f.n,

@@ -46,7 +46,7 @@ static void list(void) {
 #define CLOSED_TOL 1e-12
 
 static int write_json(const char *path, const fk_curve_options *o, const fk_rotcurve *r,
-                      int closed, double max_norm, const fk_outset *out) {
+                      int closed, int lift_defined, double max_norm, const fk_outset *out) {
   FILE *f = fopen(path, "w");
   if (!f) {
     fk_cli_error("cannot create '%s': %s", path, strerror(errno));
@@ -56,9 +56,11 @@ static int write_json(const char *path, const fk_curve_options *o, const fk_rotc
   for (int i = 0; i < o->curve->nparams; i++)
     fprintf(f, "%s\"%s\": %.17g", i ? ", " : "", o->curve->params[i].name, o->params[i]);
   fprintf(f, "},\n  \"range\": [%.17g, %.17g],\n  \"samples\": %zu,\n", o->t0, o->t1, r->n);
-  fprintf(f, "  \"max_norm\": %.17g,\n  \"closed\": %s,\n  \"lift_closed\": %s,\n", max_norm,
-          closed ? "true" : "false",
-          !closed ? "null" : fk_lift_closed(r->q[0], r->q[r->n - 1]) ? "true" : "false");
+  fprintf(f, "  \"max_norm\": %.17g,\n  \"max_step_angle\": %.17g,\n", max_norm,
+          r->max_step_angle);
+  fprintf(f, "  \"closed\": %s,\n  \"lift_closed\": %s,\n", closed ? "true" : "false",
+          !closed || !lift_defined ? "null"
+          : fk_lift_closed(r->q[0], r->q[r->n - 1]) ? "true" : "false");
   fputs("  \"files\": [", f);
   for (int i = 0; i < out->n; i++) fprintf(f, "%s\"%s\"", i ? ", " : "", out->final_path[i]);
   fputs("]\n}\n", f);
@@ -112,6 +114,9 @@ int fk_cmd_rotation_curve(int argc, char **argv) {
     return FK_EXIT_FAILURE;
   }
   const int closed = fk_rotcurve_closed(&r, CLOSED_TOL);
+  /* The lift follows gamma only while consecutive samples turn by less
+   * than pi/2; beyond that its class says nothing. */
+  const int lift_defined = r.max_step_angle < 0.5 * FK_PI;
   fk_outset out = {0};
   char name[FK_PATH_MAX];
   const char *json_tmp;
@@ -121,13 +126,16 @@ int fk_cmd_rotation_curve(int argc, char **argv) {
     goto done;
   snprintf(name, sizeof name, "%s_rotation.json", o.name);
   if (!(json_tmp = fk_outset_add(&out, o.dir, name)) ||
-      write_json(json_tmp, &o, &r, closed, max_norm, &out))
+      write_json(json_tmp, &o, &r, closed, lift_defined, max_norm, &out))
     goto done;
   const int nfiles = out.n;
   if (fk_outset_commit(&out)) goto done;
   printf("%s on [%.17g, %.17g]: %zu samples, max |alpha| %.6g\n", o.curve->name, o.t0, o.t1,
          r.n, max_norm);
-  if (closed)
+  if (closed && !lift_defined)
+    printf("  closed; homotopy class undetermined: consecutive samples turn by up to "
+           "%.3g rad (>= pi/2), use more samples\n", r.max_step_angle);
+  else if (closed)
     printf("  closed: the lift %s\n", fk_lift_closed(r.q[0], r.q[r.n - 1])
                                           ? "closes (null-homotopic loop)"
                                           : "ends at -q (not null-homotopic)");

@@ -117,7 +117,7 @@ int fk_cmd_surface(int argc, char **argv) {
   int rc = FK_EXIT_FAILURE;
   if (fk_outset_prepare_dir(dir) || !(tmp = fk_outset_add(&out, dir, file))) goto done;
   if (fk_surface_write(&s, tmp, comp, err, sizeof err) != FK_VTK_OK) {
-    fk_cli_error("%s", err);
+    fk_outset_error(&out, err);
     goto done;
   }
   if (fk_outset_commit(&out)) goto done;

@@ -65,6 +65,10 @@ int fk_curve_option(fk_curve_options *o, int argc, char **argv, int *i) {
                ? 1 : -1;
   } else if (!strcmp(a, "-o")) {
     if (!(v = fk_option_value(argc, argv, i))) return -1;
+    if (!*v) {
+      fk_cli_error("-o '' names no folder");
+      return -1;
+    }
     o->dir = v;
     return 1;
   } else if (!strcmp(a, "--name")) {

@@ -11,6 +11,10 @@
 
 int fk_outset_prepare_dir(const char *dir) {
   char path[FK_PATH_MAX];
+  if (!*dir) {
+    fk_cli_error("output folder '' is empty");
+    return -1;
+  }
   if (snprintf(path, sizeof path, "%s", dir) >= (int)sizeof path) {
     fk_cli_error("output folder '%s': path too long", dir);
     return -1;
@@ -83,4 +87,23 @@ int fk_outset_commit(fk_outset *o) {
 void fk_outset_abort(fk_outset *o) {
   for (int i = 0; i < o->n; i++) remove(o->temp_path[i]);
   o->n = 0;
+}
+
+void fk_outset_error(const fk_outset *o, const char *msg) {
+  char out[2 * FK_PATH_MAX];
+  size_t w = 0;
+  while (*msg && w + 1 < sizeof out) {
+    int hit = -1;
+    for (int i = 0; i < o->n && hit < 0; i++)
+      if (!strncmp(msg, o->temp_path[i], strlen(o->temp_path[i]))) hit = i;
+    if (hit >= 0) {
+      w += (size_t)snprintf(out + w, sizeof out - w, "%s", o->final_path[hit]);
+      if (w >= sizeof out) w = sizeof out - 1;
+      msg += strlen(o->temp_path[hit]);
+    } else {
+      out[w++] = *msg++;
+    }
+  }
+  out[w] = '\0';
+  fk_cli_error("%s", out);
 }

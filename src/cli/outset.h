@@ -23,5 +23,8 @@ const char *fk_outset_add(fk_outset *o, const char *dir, const char *file);
  * message (the remaining temporaries are removed). */
 int fk_outset_commit(fk_outset *o);
 void fk_outset_abort(fk_outset *o);
+/* Print a writer's message, with the temporary names in it replaced by the
+ * final ones the user asked for. */
+void fk_outset_error(const fk_outset *o, const char *msg);
 
 #endif

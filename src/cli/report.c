@@ -64,8 +64,12 @@ int fk_report_write_json(const fk_report *r, const char *path) {
   if (r->closure.frame_defined) num(o, r->closure.frame_gap); else fputs("null", o);
   fputs(", \"point_gap\": ", o); vec(o, r->closure.point_gap);
   fprintf(o, ", \"rotation_closed\": %s},\n", r->closure.rotation_closed ? "true" : "false");
-  fprintf(o, "  \"lift_closed\": %s,\n",
-          !r->closure.rotation_closed ? "null" : r->closure.lift_closed ? "true" : "false");
+  fputs("  \"max_step_angle\": ", o);
+  num(o, r->closure.max_step);
+  fprintf(o, ",\n  \"lift_closed\": %s,\n",
+          !r->closure.rotation_closed || !r->closure.lift_defined ? "null"
+          : r->closure.lift_closed                                 ? "true"
+                                                                   : "false");
   fprintf(o, "  \"degenerate_samples\": %zu", f->degenerate_count);
   if (r->has_limits) {
     const fk_mat3 *L = &r->curve->limit_frame;
@@ -123,7 +127,11 @@ void fk_report_print_summary(const fk_report *r, FILE *out) {
     fprintf(out, "  closure    frame gap %.3g, point gap (%.6g, %.6g, %.6g)\n",
             r->closure.frame_gap, r->closure.point_gap.x, r->closure.point_gap.y,
             r->closure.point_gap.z);
-  if (r->closure.rotation_closed)
+  if (r->closure.rotation_closed && !r->closure.lift_defined)
+    fprintf(out, "  lift       undefined: consecutive frames turn by up to %.3g rad "
+                 "(>= pi/2; the frame jumps, or the sampling is too coarse)\n",
+            r->closure.max_step);
+  else if (r->closure.rotation_closed)
     fprintf(out, "  lift       %s\n", r->closure.lift_closed
                 ? "closes: the rotation curve is null-homotopic"
                 : "ends at -q: the rotation curve is not null-homotopic");

@@ -36,6 +36,6 @@ int fk_write_rotation_files(fk_outset *o, const char *dir, const char *base,
         fk_rotation_write_frame(q, t, n, tmp[4], c, err, sizeof err);
   free(x);
   free(tx);
-  if (bad) fk_cli_error("%s", err);
+  if (bad) fk_outset_error(o, err);
   return bad ? -1 : 0;
 }

@@ -18,9 +18,32 @@ fk_closure fk_frames_closure(const fk_frames *f) {
   fk_mat3 Fb = fk_mat3_from_cols(f->T[b], f->N[b], f->B[b]);
   c.frame_gap = fk_mat3_norm(fk_mat3_sub(Fb, Fa));
   c.rotation_closed = c.frame_gap <= FK_CLOSED_FRAME_GAP;
-  c.lift_closed =
-      c.rotation_closed && fk_lift_closed(f->quaternion[a], f->quaternion[b]);
+  c.max_step = fk_lift_max_step(f->quaternion, f->n);
+  c.lift_defined = c.max_step < 0.5 * FK_PI;
+  c.lift_closed = c.rotation_closed && c.lift_defined &&
+                  fk_lift_closed(f->quaternion[a], f->quaternion[b]);
   return c;
+}
+
+/* Angle of the rotation taking q1 to q2 (both unit): 2 acos|q1 . q2|, in
+ * the stable atan2 form. */
+static double rotation_angle(fk_quat q1, fk_quat q2) {
+  fk_quat r = fk_quat_mul(fk_quat_conj(q1), q2);
+  return 2.0 * atan2(fk_vec3_norm(fk_quat_im(r)), fabs(r.a));
+}
+
+double fk_lift_max_step(const fk_quat *q, size_t n) {
+  double m = 0.0;
+  size_t last = n;
+  for (size_t i = 0; i < n; i++) {
+    if (fk_quat_norm2(q[i]) == 0) continue;
+    if (last < n) {
+      double a = rotation_angle(q[last], q[i]);
+      m = a > m ? a : m;
+    }
+    last = i;
+  }
+  return m;
 }
 
 int fk_lift_closed(fk_quat q_first, fk_quat q_last) {
@@ -63,13 +86,6 @@ fk_status fk_limit_table(fk_alpha_fn alpha, const void *ctx, int order,
     rows[i] = r;
   }
   return FK_OK;
-}
-
-/* Angle of the rotation taking q1 to q2 (both unit): 2 acos|q1 . q2|, in
- * the stable atan2 form. */
-static double rotation_angle(fk_quat q1, fk_quat q2) {
-  fk_quat r = fk_quat_mul(fk_quat_conj(q1), q2);
-  return 2.0 * atan2(fk_vec3_norm(fk_quat_im(r)), fabs(r.a));
 }
 
 fk_status fk_limit_loop_lift(fk_alpha_fn alpha, const void *ctx, int order,

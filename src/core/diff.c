@@ -164,15 +164,33 @@ void fk_diff_bound(const fk_diff *d, fk_jet *jet, fk_vec3 sigma) {
   }
 }
 
+/* Root mean square of n values, scaled by their largest so the squares
+ * cannot overflow (the noise of a value near 1e183 squares to infinity). */
+static double rms(const double *x, size_t stride, size_t n) {
+  double m = 0, s = 0;
+  for (size_t i = 0; i < n; i++) m = x[i * stride] > m ? x[i * stride] : m;
+  if (!(m > 0) || !isfinite(m)) return m;
+  for (size_t i = 0; i < n; i++) s += (x[i * stride] / m) * (x[i * stride] / m);
+  return m * sqrt(s / (double)n);
+}
+
 fk_vec3 fk_diff_pool_noise(const fk_jet *jets, size_t n) {
-  fk_vec3 s = {0, 0, 0};
-  for (size_t i = 0; i < n; i++) {
-    s.x += jets[i].noise.x * jets[i].noise.x;
-    s.y += jets[i].noise.y * jets[i].noise.y;
-    s.z += jets[i].noise.z * jets[i].noise.z;
+  const size_t stride = sizeof *jets / sizeof(double);
+  return (fk_vec3){rms(&jets[0].noise.x, stride, n), rms(&jets[0].noise.y, stride, n),
+                   rms(&jets[0].noise.z, stride, n)};
+}
+
+fk_vec3 fk_diff_pool_two(fk_vec3 a, size_t na, fk_vec3 b, size_t nb) {
+  const double w[2] = {(double)na, (double)nb};
+  double r[3];
+  const double *pa = &a.x, *pb = &b.x;
+  for (int c = 0; c < 3; c++) {
+    const double m = pa[c] > pb[c] ? pa[c] : pb[c];
+    r[c] = m > 0 ? m * sqrt((w[0] * (pa[c] / m) * (pa[c] / m) + w[1] * (pb[c] / m) * (pb[c] / m)) /
+                            (w[0] + w[1]))
+                 : m;
   }
-  return n ? (fk_vec3){sqrt(s.x / (double)n), sqrt(s.y / (double)n), sqrt(s.z / (double)n)}
-           : s;
+  return (fk_vec3){r[0], r[1], r[2]};
 }
 
 /* The stencil at t alone: the jet with its own single noise sample. */

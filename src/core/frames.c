@@ -179,9 +179,8 @@ static fk_status not_finite(chunk *c, double t) {
 }
 
 /* Jets are finished in blocks of consecutive samples: the rounding noise
- * of the values is pooled over the block (root mean square, as in
- * fk_diff_pool_noise), which is what makes the error bars both safe and
- * tight (diff.h). 64 samples give the pooled level to ~10%; a short last
+ * of the values is pooled over the block (fk_diff_pool_noise), which is
+ * what makes the error bars both safe and tight (diff.h). 64 samples give the pooled level to ~10%; a short last
  * block is pooled with the one before it. */
 #define BLOCK 64
 typedef struct block {
@@ -189,30 +188,22 @@ typedef struct block {
   long i0; /* sample of jets[0] */
   int n;
   fk_jet jets[BLOCK];
-  fk_vec3 prev_sq; /* sum of squared noise of the previous block */
+  fk_vec3 prev; /* the previous block's pooled noise */
   int prev_n;
   fk_quat last_q;
   int have_last;
 } block;
 
 static void block_flush(block *b) {
-  fk_vec3 sq = {0, 0, 0};
-  for (int j = 0; j < b->n; j++) {
-    const fk_vec3 v = b->jets[j].noise;
-    sq = (fk_vec3){sq.x + v.x * v.x, sq.y + v.y * v.y, sq.z + v.z * v.z};
-  }
-  fk_vec3 all = sq;
-  int count = b->n;
-  if (b->n < BLOCK / 2 && b->prev_n) {
-    all = (fk_vec3){sq.x + b->prev_sq.x, sq.y + b->prev_sq.y, sq.z + b->prev_sq.z};
-    count += b->prev_n;
-  }
-  const fk_vec3 noise = {sqrt(all.x / count), sqrt(all.y / count), sqrt(all.z / count)};
+  const fk_vec3 own = fk_diff_pool_noise(b->jets, (size_t)b->n);
+  const fk_vec3 noise = b->n < BLOCK / 2 && b->prev_n
+                            ? fk_diff_pool_two(own, (size_t)b->n, b->prev, (size_t)b->prev_n)
+                            : own;
   for (int j = 0; j < b->n; j++) {
     fk_diff_bound(b->c->d, &b->jets[j], noise);
     store(b->c, b->i0 + j, &b->jets[j], &b->last_q, &b->have_last);
   }
-  b->prev_sq = sq;
+  b->prev = own;
   b->prev_n = b->n;
   b->i0 += b->n;
   b->n = 0;
@@ -350,9 +341,12 @@ static fk_status sweep_all(const fk_diff *d, fk_alpha_fn alpha, const void *ctx,
   chunk chunks[FK_MAX_THREADS];
   const int T = thread_count(out->n);
   const long n = (long)out->n;
+  /* Chunks start at multiples of BLOCK, so the noise is pooled over the
+   * same blocks whatever the number of threads: the result is the same. */
   for (int c = 0; c < T; c++)
     chunks[c] = (chunk){.d = d, .alpha = alpha, .ctx = ctx, .t0 = t0, .t1 = t1,
-                        .out = out, .i0 = n * c / T, .i1 = n * (c + 1) / T};
+                        .out = out, .i0 = n * c / T / BLOCK * BLOCK,
+                        .i1 = c + 1 == T ? n : n * (c + 1) / T / BLOCK * BLOCK};
 #if defined(__STDC_NO_THREADS__)
   for (int c = 0; c < T; c++) sweep(&chunks[c]);
 #else

@@ -31,7 +31,7 @@ int fk_frenet_from_jet(const fk_jet *jet, fk_frenet *out) {
 
   f.speed = norm(d1);
   /* d|alpha'| <= sum |alpha'_i| e1_i / |alpha'| (and <= |e1| when 0) */
-  f.speed_error = f.speed > 0 ? fk_vec3_dot(vabs(d1), e1) / f.speed : norm(e1);
+  f.speed_error = f.speed > 0 ? fk_vec3_dot(fk_vec3_scale(vabs(d1), 1.0 / f.speed), e1) : norm(e1);
   if (!(f.speed > f.speed_error)) { /* alpha' = 0 within its error: no tangent */
     f.degenerate = 1;
     *out = f;
@@ -44,9 +44,13 @@ int fk_frenet_from_jet(const fk_jet *jet, fk_frenet *out) {
 
   const fk_vec3 c = fk_vec3_cross(d1, d2), ec = cross_error(d1, e1, d2, e2);
   const double cn = norm(c);
-  const double dcn = cn > 0 ? fk_vec3_dot(vabs(c), ec) / cn : norm(ec);
-  f.curvature = cn / (v * v * v);
-  f.curvature_error = dcn / (v * v * v) + 3.0 * f.curvature * f.speed_error / v;
+  /* (|c| / cn) . ec rather than |c| . ec / cn: the product can overflow
+   * where the quotient cannot */
+  const double dcn = cn > 0 ? fk_vec3_dot(fk_vec3_scale(vabs(c), 1.0 / cn), ec) : norm(ec);
+  /* divided one factor at a time: v^3 overflows for |alpha'| > 1e102 while
+   * kappa itself is representable (the twisted cubic at t = 1e60) */
+  f.curvature = cn / v / v / v;
+  f.curvature_error = dcn / v / v / v + 3.0 * f.curvature * f.speed_error / v;
   if (!(f.curvature > f.curvature_error)) { /* kappa = 0 within its error */
     f.degenerate = 1;
     *out = f;
@@ -64,9 +68,9 @@ int fk_frenet_from_jet(const fk_jet *jet, fk_frenet *out) {
 
   /* det = c . alpha''': d(det) <= sum |c_i| e3_i + |alpha'''_i| ec_i */
   const double det = fk_vec3_dot(c, d3);
-  f.torsion = det / (cn * cn);
+  f.torsion = det / cn / cn;
   const double ddet = fk_vec3_dot(vabs(c), e3) + fk_vec3_dot(vabs(d3), ec);
-  f.torsion_error = ddet / (cn * cn) + 2.0 * fabs(f.torsion) * dcn / cn;
+  f.torsion_error = ddet / cn / cn + 2.0 * fabs(f.torsion) * dcn / cn;
   *out = f;
   return 0;
 }

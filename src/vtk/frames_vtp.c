@@ -1,10 +1,12 @@
 #include "frenetkit/frames_vtp.h"
 
+#include <float.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "frenetkit/tube.h"
+#include "frenetkit/vec3.h"
 #include "vtp_util.h"
 
 fk_vtk_status fk_vtp_fail(fk_vtk_poly *p, char *err, size_t errlen, const char *where,
@@ -105,6 +107,13 @@ fk_vtk_status fk_frames_write_tube(const fk_frames *f, double radius,
                                    fk_vtk_compression c, char *err,
                                    size_t errlen) {
   const size_t n = f->n, S = (size_t)sides;
+  /* The tube is single precision (tube.h): refuse, rather than write
+   * infinities, a curve whose coordinates a float cannot hold. */
+  for (size_t i = 0; i < n; i++)
+    if (fk_vec3_max_abs(f->point[i]) + radius > FLT_MAX)
+      return fk_vtp_fail(NULL, err, errlen, path,
+                         "the curve's coordinates exceed single precision (3.4e38), "
+                         "which the tube uses");
   fk_vtk_poly *p = fk_vtk_poly_create();
   float *xyz = p ? fk_vtk_poly_points_f32(p, n * S) : NULL;
   float *nrm = xyz ? fk_vtk_poly_array_f32(p, "Normals", 3) : NULL;

@@ -55,7 +55,7 @@ def case_usage():
     if rc != 2 or "usage" not in err or out:
         fail("no arguments: want usage on stderr and exit 2")
     expect(["frobnicate"], 2, stderr_has="unknown command 'frobnicate'")
-    for cmd in ("list", "analyze"):
+    for cmd in ("list", "analyze", "rotation-curve", "surface", "euler", "quat", "verify"):
         expect([cmd, "--help"], 0, stdout_has="usage: frenetkit " + cmd)
     expect(["list", "--bogus"], 2, stderr_has="unknown option '--bogus'")
 
@@ -98,6 +98,7 @@ BAD = [
     (["analyze", "helix", "--name", "a/b"], 2, "--name 'a/b'"),
     (["analyze", "helix", "--frobnicate"], 2, "unknown option '--frobnicate'"),
     (["analyze", "helix", "-o", "/proc/frenetkit/out"], 1, "output folder '/proc/frenetkit/out' cannot be created"),
+    (["analyze", "helix", "-o", ""], 2, "-o '' names no folder"),
     (["analyze", "line"], 1, "line has no Frenet frame"),
     (["analyze", "line", "-p", "ux=0", "-p", "uy=0", "-p", "uz=1e-3"], 1, "line has no Frenet frame"),
 ]
@@ -246,6 +247,55 @@ def case_analyze_twisted_cubic():
         fail("the closed loop is sampled too coarsely to tell its class")
 
 
+def viviani_frame(t):
+    d1 = [-math.sin(t), math.cos(t), math.cos(t / 2)]
+    d2 = [-math.cos(t), -math.sin(t), -math.sin(t / 2) / 2]
+    return frame_from(d1, d2)
+
+
+def frame_from(d1, d2):
+    def unit(v):
+        n = math.sqrt(sum(x * x for x in v))
+        return [x / n for x in v]
+    T = unit(d1)
+    B = unit([d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2],
+              d1[0] * d2[1] - d1[1] * d2[0]])
+    N = [B[1] * T[2] - B[2] * T[1], B[2] * T[0] - B[0] * T[2], B[0] * T[1] - B[1] * T[0]]
+    return T, N, B
+
+
+def quat_of(T, N, B):
+    """Unit quaternion (a, b, c, d) of the rotation with columns T, N, B
+    (largest-pivot form of (23.32) inverted)."""
+    m = [[T[i], N[i], B[i]] for i in range(3)]
+    tr = m[0][0] + m[1][1] + m[2][2]
+    t = [1 + tr, 1 + 2 * m[0][0] - tr, 1 + 2 * m[1][1] - tr, 1 + 2 * m[2][2] - tr]
+    k = max(range(4), key=lambda i: t[i])
+    p = 0.5 * math.sqrt(t[k])
+    f = 0.25 / p
+    if k == 0:
+        q = [p, (m[2][1] - m[1][2]) * f, (m[0][2] - m[2][0]) * f, (m[1][0] - m[0][1]) * f]
+    elif k == 1:
+        q = [(m[2][1] - m[1][2]) * f, p, (m[0][1] + m[1][0]) * f, (m[0][2] + m[2][0]) * f]
+    elif k == 2:
+        q = [(m[0][2] - m[2][0]) * f, (m[0][1] + m[1][0]) * f, p, (m[1][2] + m[2][1]) * f]
+    else:
+        q = [(m[1][0] - m[0][1]) * f, (m[0][2] + m[2][0]) * f, (m[1][2] + m[2][1]) * f, p]
+    return q
+
+
+def closed_form_lift_closed(frame, t0, t1, n=4001):
+    """Whether the sign-continuous lift of the closed-form frames returns to
+    +q (steps of 4 pi / 4000 turn the frame far less than pi/2)."""
+    q0 = q = quat_of(*frame(t0))
+    for i in range(1, n):
+        p = quat_of(*frame(t0 + (t1 - t0) * i / (n - 1)))
+        if sum(a * b for a, b in zip(p, q)) < 0:
+            p = [-x for x in p]
+        q = p
+    return sum(a * b for a, b in zip(q0, q)) > 0
+
+
 def case_analyze_viviani():
     r, _ = analyze("viviani")
     # a = 1: alpha' = (-sin t, cos t, cos(t/2)), alpha'' = (-cos t, -sin t,
@@ -257,8 +307,10 @@ def case_analyze_viviani():
     near("frame_gap", r["closure"]["frame_gap"], 0.0, 1e-10)
     for g in r["closure"]["point_gap"]:
         near("point_gap", g, 0.0, 1e-12)
-    if r["lift_closed"] not in (True, False):
-        fail("viviani is a closed rotation curve: lift_closed must be reported")
+    # Its class, from the closed-form frame: T = alpha'/|alpha'|, B along
+    # alpha' x alpha'', N = B x T, lifted to quaternions sign-continuously.
+    if r["lift_closed"] is not closed_form_lift_closed(viviani_frame, 0, 4 * math.pi):
+        fail(f"viviani lift_closed {r['lift_closed']} disagrees with the closed form")
 
 
 def rotation(name, *extra):
@@ -317,6 +369,45 @@ def case_surface():
     expect(["surface", "figure_23_1", "-n", "1,5"], 2, stderr_has="-n '1' is outside [2, 4000]")
     expect(["surface", "--rotation", "ellipse"], 2, stderr_has="give both --rotation and --curve")
     expect(["surface", "--rotation", "ellipse", "--curve", "spiral"], 2, stderr_has="unknown curve 'spiral'")
+
+
+def case_regressions():
+    """One case per bug found in review, named after it."""
+    # rotation-curve printed a homotopy class at 4 samples, where consecutive
+    # samples turn by 2.1 rad and the lift cannot follow: now undetermined.
+    d = tempfile.mkdtemp()
+    out = expect(["rotation-curve", "homotopy", "-n", "4", "-o", d], 0)
+    with open(os.path.join(d, "homotopy_rotation.json")) as f:
+        r = json.load(f)
+    if r["lift_closed"] is not None or "undetermined" not in out:
+        fail(f"homotopy -n 4: lift_closed {r['lift_closed']}, want null")
+    # analyze gave a class to the frame of a plane curve whose inflections
+    # fall between samples (N and B flip there: the frame jumps by pi).
+    r, out = analyze("helix", "-p", "a=0", "--range", "-1:5.283185307179586")
+    if r["lift_closed"] is not None or r["max_step_angle"] < math.pi / 2:
+        fail(f"jumping frame: lift_closed {r['lift_closed']}, max step {r['max_step_angle']}")
+    # kappa of the twisted cubic at t ~ 1e60 is ~1e-244, representable,
+    # but v^3 overflowed and the curve was refused as straight; the tube
+    # is what cannot hold such coordinates, and analyze says so.
+    expect(["analyze", "twisted_cubic", "--range", "1e60:1e61", "-n", "10", "-o", d], 1,
+           stderr_has="exceed single precision")
+
+
+def case_threads():
+    """The result does not depend on the number of threads (frames.h)."""
+    outs = []
+    for threads in ("1", "2"):
+        d = tempfile.mkdtemp()
+        env = dict(os.environ, FRENETKIT_THREADS=threads)
+        p = subprocess.run([FK, "analyze", "helix", "-n", "100000", "-o", d], env=env,
+                           capture_output=True, text=True)
+        if p.returncode != 0:
+            fail(f"threads {threads}: exit {p.returncode}: {p.stderr}")
+        outs.append(d)
+    for f in ("helix.vtp", "helix_ball.vtp", "helix_lift.vtp"):
+        with open(os.path.join(outs[0], f), "rb") as a, open(os.path.join(outs[1], f), "rb") as b:
+            if a.read() != b.read():
+                fail(f"{f} differs between 1 and 2 threads")
 
 
 if __name__ == "__main__":

@@ -9,6 +9,8 @@
 #include "check.h"
 #include "frenetkit/checks.h"
 #include "frenetkit/curve.h"
+#include "frenetkit/mat3.h"
+#include "frenetkit/quat.h"
 #include "frenetkit/vec3.h"
 
 static void exact_frame(double t, fk_vec3 *N, fk_vec3 *B) {
@@ -51,15 +53,28 @@ int main(void) {
   CHECK(isnan(rows[0].rate_N) && isnan(rows[6].rate_N));
 
   /* Section 23.7: adjoining F_inf closes t -> F(t) into a loop in SO(3).
-   * Its class: B(t) turns from (1,0,0) through (0,0,1) at t = 0 back to
-   * (1,0,0), a half turn about N_inf... Which class is measured, not
-   * assumed; what is asserted is that the sampling resolves it (steps far
-   * below pi/2) and that the answer does not depend on the sampling. */
-  int closed1, closed2;
-  double gap1, gap2;
-  CHECK(fk_limit_loop_lift(c->alpha, NULL, 8, L, 4000, &closed1, &gap1) == FK_OK);
-  CHECK(fk_limit_loop_lift(c->alpha, NULL, 8, L, 9001, &closed2, &gap2) == FK_OK);
-  CHECK(gap1 < 0.1 && gap2 < gap1);
-  CHECK(closed1 == closed2);
+   * Its class, independently: lift the closed-form frames (T, N, B above)
+   * along the same loop t = tan(s), s in (-pi/2, pi/2), from F_inf back to
+   * F_inf. The numerical loop must agree, and its sampling resolve it
+   * (steps far below pi/2). */
+  fk_quat q_inf = fk_quat_from_mat3(L), q = q_inf;
+  for (int i = 0; i <= 20000; i++) {
+    fk_quat next = q_inf;
+    if (i < 20000) {
+      double s = -0.5 * FK_PI + FK_PI * (i + 0.5) / 20000, tt = tan(s);
+      fk_vec3 Nc, Bc, Tc;
+      exact_frame(tt, &Nc, &Bc);
+      fk_vec3_unit((fk_vec3){1, 2 * tt, 3 * tt * tt}, &Tc);
+      next = fk_quat_from_mat3(fk_mat3_from_cols(Tc, Nc, Bc));
+    }
+    if (fk_quat_dot(next, q) < 0) next = fk_quat_neg(next);
+    q = next;
+  }
+  const int exact_closed = fk_lift_closed(q_inf, q);
+  int closed;
+  double gap;
+  CHECK(fk_limit_loop_lift(c->alpha, NULL, 8, L, 4000, &closed, &gap) == FK_OK);
+  CHECK(gap < 0.1);
+  CHECK(closed == exact_closed);
   return fk_check_failures();
 }

@@ -12,8 +12,9 @@
  *     (|T_x| and the other two components agree with (23.46) as printed).
  * Every sample's error bar must cover the true error (honest), and the
  * largest bar may not exceed the largest true error by more than 1e3
- * (useful: measured 2-10x for curvature, 30-150x for torsion, where the
- * worst-case rounding bound dominates; README "Accuracy"). */
+ * (useful: measured 2-15x for curvature, 4-75x for torsion, README
+ * "Accuracy"; 1e3 leaves room for curves and orders not measured there,
+ * and fails a bound that went back to assuming the worst case, 150-700x). */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -180,6 +181,21 @@ static void test_twisted_cubic(void) {
   fk_frames_free(&f);
 }
 
+/* Regression (v^3 overflowed): at t ~ 1e60 the cubic's kappa ~ 1e-244 is
+ * a normal double and must come out, not a "zero curvature" refusal. The
+ * closed form is evaluated as 2 sqrt(q) / p / sqrt(p) for the same reason. */
+static void test_twisted_cubic_far_out(void) {
+  const fk_curve *c = fk_catalog_find("twisted_cubic");
+  fk_frames f;
+  CHECK(fk_frames_compute(c->alpha, NULL, 1e60, 1e61, 10, 8, &f, NULL) == FK_OK);
+  for (size_t i = 0; i < f.n; i++) {
+    double t = f.t[i], t2 = t * t, q = 9 * t2 * t2 + 9 * t2 + 1, p = 1 + 4 * t2 + 9 * t2 * t2;
+    CHECK(!f.degenerate[i]);
+    CHECK_REL(f.curvature[i], 2 * sqrt(q) / p / sqrt(p), 1e-8);
+  }
+  fk_frames_free(&f);
+}
+
 static void test_viviani(void) {
   const fk_curve *c = fk_catalog_find("viviani");
   double a = 1.0;
@@ -262,6 +278,7 @@ static void test_bad_arguments(void) {
 int main(void) {
   test_helix();
   test_twisted_cubic();
+  test_twisted_cubic_far_out();
   test_viviani();
   test_degenerate();
   test_arclength();
