@@ -70,9 +70,10 @@ typedef struct fk_limit_row {
   int degenerate;
 } fk_limit_row;
 
-/* rows[i] for t[i], i < n. Rows with the same sign of t as the previous one
- * get a rate. Returns FK_EINVAL for a bad order, FK_ENONFINITE if alpha is
- * not finite near some t. */
+/* rows[i] for t[i], i < n (t[i] != 0: the limits are as t -> +-infinity).
+ * Rows with the same sign of t as the previous one get a rate (infinite if
+ * a distance is exactly 0). Returns FK_EINVAL for a bad order, FK_ENONFINITE
+ * if alpha is not finite near some t. */
 fk_status fk_limit_table(fk_alpha_fn alpha, const void *ctx, int order,
                          fk_vec3 N_inf, fk_vec3 B_inf, const double *t,
                          size_t n, fk_limit_row *rows);
@@ -82,7 +83,9 @@ fk_status fk_limit_table(fk_alpha_fn alpha, const void *ctx, int order,
  * points, each end joined to F_inf. *closed = 1 if its sign-continuous lift
  * closes (null-homotopic loop), 0 if it ends at -q. *max_gap is the largest
  * angle (radians) between consecutive rotations, including the joins to
- * F_inf: the lift is only meaningful when it is well below pi/2. */
+ * F_inf: the lift is only meaningful when it is well below pi/2. Returns
+ * FK_OK, FK_EINVAL (bad order, n < 2), FK_ENONFINITE (alpha not finite on
+ * some stencil), FK_EDEGENERATE (a sample with no frame). */
 fk_status fk_limit_loop_lift(fk_alpha_fn alpha, const void *ctx, int order,
                              fk_mat3 F_inf, size_t n, int *closed,
                              double *max_gap);

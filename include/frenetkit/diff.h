@@ -102,13 +102,14 @@ int fk_diff_half_width(const fk_diff *d);
 /* The jet from values already evaluated: centre[j * stride] = alpha(t_j)
  * for |j| <= R (stride lets every stencil node be a sample of a uniform
  * grid), at nodes t_j = t + j h + node_error[j + R]: the rounding of the
- * nodes, removed to first order (NULL: exact nodes). h > 0. No evaluation
+ * nodes, removed to first order (NULL: exact nodes). h > 0 and finite
+ * (not checked: the caller chose it). No evaluation
  * of alpha. err is NOT set: pool the noise of several jets
  * (fk_diff_pool_noise), or of this one alone, and call fk_diff_bound. */
 void fk_diff_apply(const fk_diff *d, const fk_vec3 *centre, long stride,
                    const double *node_error, double t, double h, fk_jet *out);
 
-/* Set jet->err from a noise level sigma (per component), normally
+/* Set jet->err from a noise level sigma >= 0 (per component), normally
  * fk_diff_pool_noise of the jet and its neighbours. */
 void fk_diff_bound(const fk_diff *d, fk_jet *jet, fk_vec3 sigma);
 

@@ -27,7 +27,7 @@
  *
  * Step: one step h for the whole curve, fk_diff_step of the median scale
  * over 17 pilot points. When h is at least four sample spacings, it is
- * rounded to a whole number k of spacings (within 1/8 of the chosen step)
+ * rounded to a whole number k of spacings (within 1/7 of the chosen step)
  * and alpha is evaluated once per sample, on the samples extended by R k
  * past each end (R = fk_diff_half_width), kept in a ring of 2 R k + 1: the
  * stencils then consist of samples. Otherwise alpha is evaluated on each

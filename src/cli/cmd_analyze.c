@@ -147,8 +147,8 @@ int fk_cmd_analyze(int argc, char **argv) {
     goto done;
   }
   if (st == FK_EDEGENERATE) {
-    fk_cli_error("%s has no Frenet frame: its curvature is zero (within the error "
-                 "bar) at all %zu samples; nothing written", o.c.curve->name, o.c.n);
+    fk_cli_error("%s has no Frenet frame: its curvature (or speed) is zero within the "
+                 "error bar at all %zu samples; nothing written", o.c.curve->name, o.c.n);
     goto done;
   }
   if (st != FK_OK) {

@@ -7,6 +7,7 @@
 #include "frenetkit/checks.h"
 #include "frenetkit/curve.h"
 #include "frenetkit/frames.h"
+#include "outset.h"
 
 #define FK_LIMIT_ROWS 12 /* t = -10^1..-10^6, 10^1..10^6 */
 
@@ -21,7 +22,7 @@ typedef struct fk_report {
   int loop_lift_closed; /* the closed curve with the limit frame adjoined */
   double loop_max_gap;
   int nfiles;
-  const char *files[8];
+  const char *files[FK_OUTSET_MAX];
 } fk_report;
 
 /* Returns 0, or -1 with a message naming path. */

@@ -19,7 +19,8 @@
 /* Pilot steps further apart than this ratio mean the curve's scale varies
  * along the range, and one step would be far from optimal somewhere. */
 #define MAX_PILOT_RATIO 4.0
-/* k >= 4 keeps the rounded step k dt within 1/8 of the chosen one. */
+/* k = round(h / dt) >= 4 means h / dt >= 3.5, so the rounded step k dt is
+ * within 0.5 / 3.5 = 1/7 of the chosen one. */
 #define MIN_GRID_STRIDE 4
 
 void fk_frames_free(fk_frames *f) {

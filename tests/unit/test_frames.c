@@ -203,7 +203,9 @@ static void test_viviani(void) {
   CHECK(fk_frames_compute(c->alpha, &a, 0, 4 * FK_PI, 1000, 8, &f, NULL) == FK_OK);
   for (size_t i = 0; i < f.n; i++) {
     double t = f.t[i], s = sqrt(2.0) / sqrt(3 + cos(t));
-    CHECK_NEAR(f.T[i].x, -s * sin(t), 1e-10); /* (23.46), sign as derived */
+    /* (23.46), sign as derived; 1e-10 is the issue's bound (measured 1e-13:
+     * T's error is e1 / |alpha'| ~ 4e-13 / 1) */
+    CHECK_NEAR(f.T[i].x, -s * sin(t), 1e-10);
     CHECK_NEAR(f.T[i].y, s * cos(t), 1e-10);
     CHECK_NEAR(f.T[i].z, s * cos(0.5 * t), 1e-10);
   }
