@@ -29,3 +29,8 @@ int fk_curve_param_index(const fk_curve *c, const char *name) {
 void fk_curve_default_params(const fk_curve *c, double *p) {
   for (int i = 0; i < c->nparams; i++) p[i] = c->params[i].value;
 }
+
+double fk_curve_sample_t(double t0, double t1, long n, long i) {
+  double dt = (t1 - t0) / (double)(n - 1);
+  return 2 * i <= n - 1 ? t0 + (double)i * dt : t1 - (double)(n - 1 - i) * dt;
+}

@@ -6,6 +6,7 @@
  *   int fk_catalog_count(void);  const fk_curve *fk_catalog_at(int i);
  *   int fk_curve_param_index(const fk_curve *c, const char *name);
  *   void fk_curve_default_params(const fk_curve *c, double *p);
+ *   double fk_curve_sample_t(double t0, double t1, long n, long i);
  *
  * A curve gives alpha(t) and nothing else: no hand-written derivatives. The
  * toolkit differentiates numerically (diff.h). Each catalog curve lives in
@@ -58,5 +59,11 @@ const fk_curve *fk_catalog_at(int i);
 int fk_curve_param_index(const fk_curve *c, const char *name);
 /* p[0..nparams-1] = the defaults. */
 void fk_curve_default_params(const fk_curve *c, double *p);
+
+/* Sample i of n >= 2 on [t0, t1]: t0 + i (t1 - t0) / (n - 1), computed from
+ * the nearer end so that i = 0 and i = n - 1 give t0 and t1 exactly (closure
+ * checks compare the ends); i may lie outside 0..n-1 (a grid extended past
+ * the ends). Rounding: half an ulp of the result plus one of the step. */
+double fk_curve_sample_t(double t0, double t1, long n, long i);
 
 #endif

@@ -59,13 +59,6 @@ static int frames_alloc(fk_frames *f, size_t n) {
   return -1;
 }
 
-/* Sample i of n on [t0, t1], exact at both ends; i may lie outside 0..n-1
- * (the grid's extension past the ends). */
-static double sample_t(double t0, double t1, long n, long i) {
-  double dt = (t1 - t0) / (double)(n - 1);
-  return 2 * i <= n - 1 ? t0 + (double)i * dt : t1 - (double)(n - 1 - i) * dt;
-}
-
 static int cmp_double(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
@@ -231,7 +224,7 @@ static fk_status sweep_grid(chunk *c) {
   /* Ring slot of sample s: (s - i0 + R k) mod W. */
   for (long s = c->i0 - R * k; s < c->i0 + R * k && st == FK_OK; s++) {
     node *x = &ring[s - c->i0 + R * k];
-    x->t = sample_t(c->t0, c->t1, n, s);
+    x->t = fk_curve_sample_t(c->t0, c->t1, n, s);
     x->f = c->alpha(x->t, c->ctx);
     if (!finite3(x->f)) st = not_finite(c, x->t);
   }
@@ -241,7 +234,7 @@ static fk_status sweep_grid(chunk *c) {
   block b = {.c = c, .i0 = c->i0};
   for (long i = c->i0; i < c->i1 && st == FK_OK; i++) {
     node *x = &ring[newest];
-    x->t = sample_t(c->t0, c->t1, n, i + R * k);
+    x->t = fk_curve_sample_t(c->t0, c->t1, n, i + R * k);
     x->f = c->alpha(x->t, c->ctx);
     if (!finite3(x->f)) {
       st = not_finite(c, x->t);
@@ -273,7 +266,7 @@ static fk_status sweep_direct(chunk *c) {
   const int local = c->out->step_mode == FK_STEP_PER_SAMPLE || n < BLOCK;
   block b = {.c = c, .i0 = c->i0};
   for (long i = c->i0; i < c->i1; i++) {
-    double t = sample_t(c->t0, c->t1, n, i);
+    double t = fk_curve_sample_t(c->t0, c->t1, n, i);
     double h = c->out->step_mode == FK_STEP_PER_SAMPLE
                    ? fk_diff_auto_step(c->d, c->alpha, c->ctx, t) : c->out->step;
     if (isnan(h)) return not_finite(c, t);

@@ -11,12 +11,6 @@
 #include "frenetkit/so3.h"
 #include "frenetkit/vec3.h"
 
-/* Sample i of n on [t0, t1], exact at both ends (the rule of frames.c). */
-static double sample_t(double t0, double t1, size_t n, size_t i) {
-  double dt = (t1 - t0) / (double)(n - 1);
-  return 2 * i <= n - 1 ? t0 + (double)i * dt : t1 - (double)(n - 1 - i) * dt;
-}
-
 static int range_ok(double t0, double t1, size_t n) {
   return n >= 2 && n <= FK_ROTCURVE_MAX_SAMPLES && isfinite(t0) && isfinite(t1) &&
          t0 < t1;
@@ -42,7 +36,7 @@ fk_status fk_rotcurve_check_ball(const fk_curve *c, const double *params,
   const double *p = params_or_defaults(c, params, buf);
   double m = 0.0;
   for (size_t i = 0; i < n; i++) {
-    fk_vec3 a = c->alpha(sample_t(t0, t1, n, i), p);
+    fk_vec3 a = c->alpha(fk_curve_sample_t(t0, t1, (long)n, (long)i), p);
     if (!vec_finite(a)) return FK_ENONFINITE;
     double r = fk_vec3_norm(a);
     if (r > m) m = r;
@@ -81,7 +75,7 @@ fk_status fk_rotcurve_sample(fk_alpha_fn alpha, const void *ctx, double t0,
   }
   double max_step = 0.0;
   for (size_t i = 0; i < n; i++) {
-    double t = sample_t(t0, t1, n, i);
+    double t = fk_curve_sample_t(t0, t1, (long)n, (long)i);
     fk_vec3 a = alpha(t, ctx);
     if (!vec_finite(a)) {
       fk_rotcurve_free(&r);

@@ -13,11 +13,6 @@
 #include "frenetkit/so3.h"
 #include "frenetkit/vec3.h"
 
-static double sample_t(double t0, double t1, size_t n, size_t i) {
-  double dt = (t1 - t0) / (double)(n - 1);
-  return 2 * i <= n - 1 ? t0 + (double)i * dt : t1 - (double)(n - 1 - i) * dt;
-}
-
 static int range_ok(double a, double b) { return isfinite(a) && isfinite(b) && a < b; }
 
 static int vec_finite(fk_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }
@@ -55,8 +50,8 @@ static fk_status surface_alloc(size_t nu, size_t nv, double u0, double u1, doubl
     fk_surface_free(s);
     return FK_ENOMEM;
   }
-  for (size_t i = 0; i < nu; i++) s->u[i] = sample_t(u0, u1, nu, i);
-  for (size_t j = 0; j < nv; j++) s->v[j] = sample_t(v0, v1, nv, j);
+  for (size_t i = 0; i < nu; i++) s->u[i] = fk_curve_sample_t(u0, u1, (long)nu, (long)i);
+  for (size_t j = 0; j < nv; j++) s->v[j] = fk_curve_sample_t(v0, v1, (long)nv, (long)j);
   return FK_OK;
 }
 
