@@ -9,23 +9,41 @@
 #include "vtp_util.h"
 
 /* The samples with a rotation (q != 0), compacted: idx[k] is the sample of
- * the k-th one, cut[k] = 1 where a gap (a degenerate sample) precedes it.
- * Returns the count, or (size_t)-1 if out of memory. */
-static size_t regular_samples(const fk_quat *q, size_t n, size_t **idx, unsigned char **cut) {
-  *idx = malloc((n ? n : 1) * sizeof **idx);
-  *cut = calloc(n ? n : 1, 1);
-  if (!*idx || !*cut) {
-    free(*idx);
-    free(*cut);
-    return (size_t)-1;
+ * the k-th one, cut[k] = 1 where a gap (a degenerate sample) precedes it. */
+typedef struct regular {
+  size_t m;
+  size_t *idx;
+  unsigned char *cut;
+} regular;
+
+/* Returns 0, or -1 if out of memory (r is then empty). */
+static int regular_get(const fk_quat *q, size_t n, regular *r) {
+  r->m = 0;
+  r->idx = malloc((n ? n : 1) * sizeof *r->idx);
+  r->cut = calloc(n ? n : 1, 1);
+  if (!r->idx || !r->cut) {
+    free(r->idx);
+    free(r->cut);
+    r->idx = NULL;
+    r->cut = NULL;
+    return -1;
   }
-  size_t m = 0;
   for (size_t i = 0; i < n; i++) {
     if (fk_quat_norm2(q[i]) == 0) continue;
-    (*cut)[m] = m > 0 && (*idx)[m - 1] + 1 != i;
-    (*idx)[m++] = i;
+    r->cut[r->m] = r->m > 0 && r->idx[r->m - 1] + 1 != i;
+    r->idx[r->m++] = i;
   }
-  return m;
+  return 0;
+}
+
+static void regular_free(regular *r) {
+  free(r->idx);
+  free(r->cut);
+}
+
+/* The failure message when a poly could not be built from r's samples. */
+static const char *build_failure(const regular *r) {
+  return r->m ? "cannot allocate" : "no sample has a rotation";
 }
 
 /* A poly with m points, the point array t, and polylines over `blocks`
@@ -50,31 +68,24 @@ static fk_vtk_poly *lines_poly(size_t m, int blocks, const unsigned char *cut,
 fk_vtk_status fk_rotation_write_columns(const fk_quat *q, const double *t, size_t n,
                                         const char *path, fk_vtk_compression c,
                                         char *err, size_t errlen) {
-  size_t *idx;
-  unsigned char *cut;
-  size_t m = regular_samples(q, n, &idx, &cut);
-  if (m == (size_t)-1) return fk_vtp_fail(NULL, err, errlen, path, "out of memory");
+  regular r;
+  if (regular_get(q, n, &r)) return fk_vtp_fail(NULL, err, errlen, path, "out of memory");
+  const size_t m = r.m;
   double *xyz = NULL, *tt = NULL;
-  fk_vtk_poly *p = m ? lines_poly(m, 3, cut, &xyz, &tt) : NULL;
+  fk_vtk_poly *p = m ? lines_poly(m, 3, r.cut, &xyz, &tt) : NULL;
   unsigned char *col = xyz && tt ? fk_vtk_poly_array_u8(p, "column", 1) : NULL;
-  if (!col) {
-    free(idx);
-    free(cut);
-    return fk_vtp_fail(p, err, errlen, path, m ? "cannot allocate" : "no sample has a rotation");
-  }
-  for (int j = 0; j < 3; j++)
-    for (size_t k = 0; k < m; k++) {
-      size_t s = (size_t)j * m + k;
-      fk_vec3 e = fk_rotcurve_column(q[idx[k]], j);
-      xyz[3 * s] = e.x;
-      xyz[3 * s + 1] = e.y;
-      xyz[3 * s + 2] = e.z;
-      tt[s] = t[idx[k]];
-      col[s] = (unsigned char)(j + 1);
-    }
-  free(idx);
-  free(cut);
-  return fk_vtp_write(p, path, c, err, errlen);
+  if (col)
+    for (int j = 0; j < 3; j++)
+      for (size_t k = 0; k < m; k++) {
+        size_t s = (size_t)j * m + k;
+        fk_vec3 e = fk_rotcurve_column(q[r.idx[k]], j);
+        memcpy(xyz + 3 * s, &e, sizeof e);
+        tt[s] = t[r.idx[k]];
+        col[s] = (unsigned char)(j + 1);
+      }
+  const char *why = build_failure(&r);
+  regular_free(&r);
+  return col ? fk_vtp_write(p, path, c, err, errlen) : fk_vtp_fail(p, err, errlen, path, why);
 }
 
 fk_vtk_status fk_rotation_write_ball(const fk_vec3 *x, const double *t, size_t n,
@@ -141,42 +152,35 @@ fk_vtk_status fk_rotation_write_sphere(double radius, const char *path,
 fk_vtk_status fk_rotation_write_lift(const fk_quat *q, const double *t, size_t n,
                                      const char *path, fk_vtk_compression c,
                                      char *err, size_t errlen) {
-  size_t *idx;
-  unsigned char *cut;
-  size_t m = regular_samples(q, n, &idx, &cut);
-  if (m == (size_t)-1) return fk_vtp_fail(NULL, err, errlen, path, "out of memory");
+  regular r;
+  if (regular_get(q, n, &r)) return fk_vtp_fail(NULL, err, errlen, path, "out of memory");
+  const size_t m = r.m;
   fk_quat *lift = malloc((m ? m : 1) * sizeof *lift);
   double *xyz = NULL, *tt = NULL, *qa = NULL;
-  fk_vtk_poly *p = m && lift ? lines_poly(m, 1, cut, &xyz, &tt) : NULL;
+  fk_vtk_poly *p = m && lift ? lines_poly(m, 1, r.cut, &xyz, &tt) : NULL;
   if (xyz && tt) qa = fk_vtk_poly_array_f64(p, "quaternion", 4);
-  if (!qa) {
-    free(idx);
-    free(cut);
-    free(lift);
-    return fk_vtp_fail(p, err, errlen, path, m ? "cannot allocate" : "no sample has a rotation");
+  if (qa) {
+    for (size_t k = 0; k < m; k++) lift[k] = q[r.idx[k]];
+    const fk_quat pole = fk_stereo_pole_for(lift, m);
+    for (size_t k = 0; k < m; k++) {
+      fk_vec3 y = fk_stereo_project(lift[k], pole);
+      memcpy(xyz + 3 * k, &y, sizeof y);
+      memcpy(qa + 4 * k, &lift[k], sizeof lift[k]);
+      tt[k] = t[r.idx[k]];
+    }
   }
-  for (size_t k = 0; k < m; k++) lift[k] = q[idx[k]];
-  const fk_quat pole = fk_stereo_pole_for(lift, m);
-  for (size_t k = 0; k < m; k++) {
-    fk_vec3 y = fk_stereo_project(lift[k], pole);
-    memcpy(xyz + 3 * k, &y, sizeof y);
-    memcpy(qa + 4 * k, &lift[k], sizeof lift[k]);
-    tt[k] = t[idx[k]];
-  }
-  free(idx);
-  free(cut);
+  const char *why = build_failure(&r);
+  regular_free(&r);
   free(lift);
-  return fk_vtp_write(p, path, c, err, errlen);
+  return qa ? fk_vtp_write(p, path, c, err, errlen) : fk_vtp_fail(p, err, errlen, path, why);
 }
 
 fk_vtk_status fk_rotation_write_frame(const fk_quat *q, const double *t, size_t n,
                                       const char *path, fk_vtk_compression c,
                                       char *err, size_t errlen) {
-  size_t *idx;
-  unsigned char *cut;
-  size_t m = regular_samples(q, n, &idx, &cut);
-  if (m == (size_t)-1) return fk_vtp_fail(NULL, err, errlen, path, "out of memory");
-  free(cut);
+  regular r;
+  if (regular_get(q, n, &r)) return fk_vtp_fail(NULL, err, errlen, path, "out of memory");
+  const size_t m = r.m;
   fk_vtk_poly *p = m ? fk_vtk_poly_create() : NULL;
   double *xyz = p ? fk_vtk_poly_points(p, m) : NULL;
   double *tt = xyz ? fk_vtk_poly_array_f64(p, "t", 1) : NULL;
@@ -186,25 +190,25 @@ fk_vtk_status fk_rotation_write_frame(const fk_quat *q, const double *t, size_t 
     if (!(e[j] = fk_vtk_poly_array_f64(p, names[j], 3))) tt = NULL;
   if (tt) qa = fk_vtk_poly_array_f64(p, "quaternion", 4);
   int64_t *off, *conn;
-  if (!qa || fk_vtk_poly_cells(p, FK_VTK_VERTS, m, m, &off, &conn) != FK_VTK_OK) {
-    free(idx);
-    return fk_vtp_fail(p, err, errlen, path, m ? "cannot allocate" : "no sample has a rotation");
-  }
-  for (size_t k = 0; k < m; k++) {
-    const fk_quat r = q[idx[k]];
-    xyz[3 * k] = xyz[3 * k + 1] = xyz[3 * k + 2] = 0.0;
-    tt[k] = t[idx[k]];
-    for (int j = 0; j < 3; j++) {
-      fk_vec3 col = fk_rotcurve_column(r, j);
-      memcpy(e[j] + 3 * k, &col, sizeof col);
+  int ok = qa && fk_vtk_poly_cells(p, FK_VTK_VERTS, m, m, &off, &conn) == FK_VTK_OK;
+  if (ok) {
+    for (size_t k = 0; k < m; k++) {
+      const fk_quat rq = q[r.idx[k]];
+      xyz[3 * k] = xyz[3 * k + 1] = xyz[3 * k + 2] = 0.0;
+      tt[k] = t[r.idx[k]];
+      for (int j = 0; j < 3; j++) {
+        fk_vec3 col = fk_rotcurve_column(rq, j);
+        memcpy(e[j] + 3 * k, &col, sizeof col);
+      }
+      memcpy(qa + 4 * k, &rq, sizeof rq);
+      off[k] = (int64_t)k;
+      conn[k] = (int64_t)k;
     }
-    memcpy(qa + 4 * k, &r, sizeof r);
-    off[k] = (int64_t)k;
-    conn[k] = (int64_t)k;
+    off[m] = (int64_t)m;
   }
-  off[m] = (int64_t)m;
-  free(idx);
-  return fk_vtp_write(p, path, c, err, errlen);
+  const char *why = build_failure(&r);
+  regular_free(&r);
+  return ok ? fk_vtp_write(p, path, c, err, errlen) : fk_vtp_fail(p, err, errlen, path, why);
 }
 
 fk_vtk_status fk_surface_write(const fk_surface *s, const char *path,
