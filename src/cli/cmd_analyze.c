@@ -156,8 +156,10 @@ int fk_cmd_analyze(int argc, char **argv) {
     goto done;
   }
 
+  fk_rmf_summary rmf;
+  if (fk_add_rmf_arrays(curve_poly, &f, &rmf)) goto done;
   fk_report r = {.curve = o.c.curve, .params = o.c.params, .t0 = o.c.t0, .t1 = o.c.t1,
-                 .frames = &f, .closure = fk_frames_closure(&f)};
+                 .frames = &f, .closure = fk_frames_closure(&f), .rmf = &rmf};
   char name[3][FK_PATH_MAX];
   snprintf(name[0], sizeof name[0], "%s.vtp", o.c.name);
   snprintf(name[1], sizeof name[1], "%s_tube.vtp", o.c.name);

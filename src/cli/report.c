@@ -71,6 +71,19 @@ int fk_report_write_json(const fk_report *r, const char *path) {
           : r->closure.lift_closed                                 ? "true"
                                                                    : "false");
   fprintf(o, "  \"degenerate_samples\": %zu", f->degenerate_count);
+  if (r->rmf) {
+    fputs(",\n  \"rmf\": {\"holonomy\": ", o);
+    num(o, r->rmf->holonomy); /* null where the tangent does not return */
+    fprintf(o, "},\n  \"inflections\": {\"count\": %zu, \"list\": [", r->rmf->ninflections);
+    for (size_t k = 0; k < r->rmf->ninflections && k < FK_REPORT_INFLECTIONS; k++) {
+      const fk_inflection *w = &r->rmf->inflections[k];
+      fprintf(o, "%s{\"t\": ", k ? ", " : "");
+      num(o, w->t);
+      fprintf(o, ", \"first\": %zu, \"last\": %zu, \"kind\": \"%s\"}", w->first, w->last,
+              w->flip > 0 ? "flip" : w->flip == 0 ? "touch" : "end");
+    }
+    fputs("]}", o);
+  }
   if (r->has_limits) {
     const fk_mat3 *L = &r->curve->limit_frame;
     fputs(",\n  \"limits\": {\n    \"N\": ", o);
@@ -136,6 +149,15 @@ void fk_report_print_summary(const fk_report *r, FILE *out) {
                 ? "closes: the rotation curve is null-homotopic"
                 : "ends at -q: the rotation curve is not null-homotopic");
   fprintf(out, "  degenerate samples %zu\n", f->degenerate_count);
+  if (r->rmf) {
+    if (r->rmf->closed)
+      fprintf(out, "  RMF        holonomy %.12g rad\n", r->rmf->holonomy);
+    fprintf(out, "  inflections %zu", r->rmf->ninflections);
+    for (size_t i = 0; i < r->rmf->ninflections && i < 8; i++)
+      fprintf(out, "%s%s at t = %.6g", i ? ", " : ": ",
+              r->rmf->inflections[i].flip > 0 ? "flip" : "touch", r->rmf->inflections[i].t);
+    fputc('\n', out);
+  }
   if (r->has_limits) {
     fputs("  limits (23.45):      t        |N - N_inf|   rate   |B - B_inf|   rate\n", out);
     for (int i = 0; i < FK_LIMIT_ROWS; i++) {

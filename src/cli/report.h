@@ -8,6 +8,7 @@
 #include "frenetkit/curve.h"
 #include "frenetkit/frames.h"
 #include "outset.h"
+#include "rmf_arrays.h"
 
 #define FK_LIMIT_ROWS 12 /* t = -10^1..-10^6, 10^1..10^6 */
 
@@ -21,6 +22,7 @@ typedef struct fk_report {
   fk_limit_row limits[FK_LIMIT_ROWS];
   int loop_lift_closed; /* the closed curve with the limit frame adjoined */
   double loop_max_gap;
+  const fk_rmf_summary *rmf;
   int nfiles;
   const char *files[FK_OUTSET_MAX];
 } fk_report;

@@ -172,6 +172,13 @@ def case_analyze_helix():
         fail(f"helix over one turn: lift_closed {r['lift_closed']}, want false")
     if r["so3_residual_max"] > 1e-12 or r["degenerate_samples"] != 0:
         fail(f"so3 {r['so3_residual_max']}, degenerate {r['degenerate_samples']}")
+    # The RMF's holonomy over one turn is -(total torsion) = -tau * length
+    # = -0.4 * 2 pi sqrt(1.25), taken into (-pi, pi]; no inflections.
+    want = -0.4 * 2 * math.pi * math.sqrt(1.25)
+    want = math.remainder(want, 2 * math.pi)
+    near("rmf.holonomy", r["rmf"]["holonomy"], want, 1e-9)
+    if r["inflections"]["count"] != 0:
+        fail(f"helix inflections {r['inflections']}")
     # Two turns: the lift closes (the double of a loop is null-homotopic).
     r, _ = analyze("helix", "--range", "0:12.566370614359172")
     if r["lift_closed"] is not True:
@@ -386,6 +393,14 @@ def case_regressions():
     r, out = analyze("helix", "-p", "a=0", "--range", "-1:5.283185307179586")
     if r["lift_closed"] is not None or r["max_step_angle"] < math.pi / 2:
         fail(f"jumping frame: lift_closed {r['lift_closed']}, max step {r['max_step_angle']}")
+    # ... and the two inflections (t = 0 and pi, where (cos t)'' = 0 changes
+    # sign) are found as flips, between samples.
+    infl = r["inflections"]
+    if infl["count"] != 2 or any(w["kind"] != "flip" for w in infl["list"]):
+        fail(f"plane curve inflections: {infl}")
+    else:
+        near("inflection t", infl["list"][0]["t"], 0.0, 1e-3)
+        near("inflection t", infl["list"][1]["t"], math.pi, 1e-3)
     # kappa of the twisted cubic at t ~ 1e60 is ~1e-244, representable,
     # but v^3 overflowed and the curve was refused as straight; the tube
     # is what cannot hold such coordinates, and analyze says so.

@@ -74,7 +74,8 @@ BG_SLACK = 2
 
 CURVE_ARRAYS = [("t", 1), ("T", 3), ("N", 3), ("B", 3), ("curvature", 1), ("torsion", 1),
                 ("curvature_error", 1), ("torsion_error", 1), ("speed", 1), ("arclength", 1),
-                ("quaternion", 4), ("rotation_vector", 3), ("darboux", 3), ("degenerate", 1)]
+                ("quaternion", 4), ("rotation_vector", 3), ("darboux", 3), ("rmf_normal", 3),
+                ("rmf_binormal", 3), ("twist", 1), ("inflection", 1), ("degenerate", 1)]
 TUBE_SCALARS = ["t", "curvature", "torsion", "curvature_error", "torsion_error", "speed",
                 "arclength"]
 BACKGROUND = (1.0, 1.0, 1.0)  # white; the scalar bar text is set to black
@@ -261,6 +262,13 @@ def check_curve(ck, path, allow_extra):
              f"|exp(rotation_vector) - F| = {m:.3g} > {TOL_ROTVEC:g} at point {reg[i]}")
     m, i = worst(np.linalg.norm(rv, axis=1))
     ck.check(m <= ROTVEC_MAX, where, f"|rotation_vector| = {m!r} > pi at point {reg[i]}")
+    # The rotation-minimising frame: (T, r, s) orthonormal and right-handed
+    # at every sample (it is re-orthogonalised each step: a few eps).
+    T, r, sb = v["T"], v["rmf_normal"], v["rmf_binormal"]
+    e = np.maximum.reduce([np.abs(np.linalg.norm(r, axis=1) - 1), np.abs(np.sum(r * T, axis=1)),
+                           np.linalg.norm(np.cross(T, r) - sb, axis=1)])
+    m, i = worst(e)
+    ck.check(m <= TOL_ORTHO, where, f"the RMF is not orthonormal to T: {m:.3g} at point {i}")
     # The Darboux vector tau T + kappa B, from the file's own arrays: a few
     # eps of |tau| + |kappa|.
     k, tau = v["curvature"][reg], v["torsion"][reg]

@@ -91,8 +91,8 @@ int main(int argc, char **argv)
     fk_vtk_compression comp = FK_VTK_ZLIB;
     const double w = sqrt(HA * HA + HC * HC);
     fk_vtk_poly *line, *tube;
-    double *x, *t, *T, *N, *B, *kap, *tau, *kerr, *terr, *speed, *arc, *q, *rv, *dv;
-    unsigned char *deg;
+    double *x, *t, *T, *N, *B, *kap, *tau, *kerr, *terr, *speed, *arc, *q, *rv, *dv, *rn, *rb, *tw;
+    unsigned char *deg, *infl;
     double *tx, *tn, *tt, *tk, *tq, *tke, *tte, *tsp, *tarc;
     int64_t *off, *con;
     int i, j, status = 0, defect = 0;
@@ -132,8 +132,13 @@ int main(int argc, char **argv)
     q = fk_vtk_poly_array_f64(line, "quaternion", 4);
     rv = fk_vtk_poly_array_f64(line, "rotation_vector", 3);
     dv = fk_vtk_poly_array_f64(line, "darboux", 3);
+    rn = fk_vtk_poly_array_f64(line, "rmf_normal", 3);
+    rb = fk_vtk_poly_array_f64(line, "rmf_binormal", 3);
+    tw = fk_vtk_poly_array_f64(line, "twist", 1);
+    infl = fk_vtk_poly_array_u8(line, "inflection", 1);
     deg = fk_vtk_poly_array_u8(line, "degenerate", 1);
-    if (!(t && T && N && B && kap && tau && kerr && terr && speed && arc && q && rv && dv && deg))
+    if (!(t && T && N && B && kap && tau && kerr && terr && speed && arc && q && rv && dv && rn &&
+          rb && tw && infl && deg))
         return fail(line, "arrays");
     for (i = 0; i < NSAMP; i++) {
         double ti = 4 * PI * i / (NSAMP - 1), s = sin(ti), c = cos(ti), F[3][3];
@@ -155,6 +160,14 @@ int main(int argc, char **argv)
         kerr[i] = terr[i] = 0;
         for (j = 0; j < 3; j++) /* the Darboux vector tau T + kappa B */
             dv[3 * i + j] = tau[i] * T[3 * i + j] + kap[i] * B[3 * i + j];
+        /* The RMF from N at t = 0: the angle from it to N grows as tau s, so
+         * r = cos(tau s) N - sin(tau s) B and T x r = cos(tau s) B + sin(tau s) N. */
+        tw[i] = tau[i] * w * ti;
+        for (j = 0; j < 3; j++) {
+            rn[3 * i + j] = cos(tw[i]) * N[3 * i + j] - sin(tw[i]) * B[3 * i + j];
+            rb[3 * i + j] = cos(tw[i]) * B[3 * i + j] + sin(tw[i]) * N[3 * i + j];
+        }
+        infl[i] = 0;
         speed[i] = w;
         arc[i] = w * ti;
         deg[i] = 0;

@@ -1,0 +1,26 @@
+/* rmf_arrays.h -- the rotation-minimising frame and the inflections of an
+ * analysed curve, added to its polydata and its report. */
+#ifndef FK_CLI_RMF_ARRAYS_H
+#define FK_CLI_RMF_ARRAYS_H
+
+#include "frenetkit/frames.h"
+#include "frenetkit/rmf.h"
+#include "frenetkit/vtk_writer.h"
+
+#define FK_REPORT_INFLECTIONS 64 /* listed in the report; all are counted */
+
+typedef struct fk_rmf_summary {
+  int closed;      /* the tangent returns: a holonomy exists */
+  double holonomy; /* the RMF's closure defect, radians (rmf.h) */
+  size_t ninflections;
+  fk_inflection inflections[FK_REPORT_INFLECTIONS];
+} fk_rmf_summary;
+
+/* Add the point arrays rmf_normal, rmf_binormal (the RMF started from the
+ * first regular Frenet normal), twist (the angle from the RMF normal to the
+ * Frenet normal about T, unwrapped) and inflection (UInt8: 1 on each
+ * inflection's samples) to poly, for f's samples. Returns 0, or -1 with a
+ * message. */
+int fk_add_rmf_arrays(fk_vtk_poly *poly, const fk_frames *f, fk_rmf_summary *out);
+
+#endif
