@@ -69,6 +69,7 @@ set_target_properties(frenetkit PROPERTIES
 if(FK_WITH_VTK)
   enable_language(CXX)
   add_subdirectory(src/vtk)
+  add_subdirectory(src/expr)
   add_subdirectory(src/cli)
   add_subdirectory(bench)
 endif()

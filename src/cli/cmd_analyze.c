@@ -17,6 +17,8 @@
 
 static const char help_head[] =
     "usage: frenetkit analyze CURVE [-p NAME=VALUE]... [--range T0:T1] [-n SAMPLES]\n"
+    "       frenetkit analyze FILE.fkc [...]   (a curve file: curves/examples/)\n"
+    "       frenetkit analyze expr --x X --y Y --z Z --range T0:T1 [-p NAME=VALUE]... [...]\n"
     "                         [--order K] [-o DIR] [--name BASE]\n"
     "                         [--tube-radius R] [--tube-sides S] [--compression C]\n"
     "\n"
@@ -46,7 +48,7 @@ typedef struct options {
 } options;
 
 static int parse_options(int argc, char **argv, options *o) {
-  if (fk_curve_options_init(&o->c, argc, argv, fk_catalog_find, "frenetkit list")) return -1;
+  if (fk_curve_options_init(&o->c, argc, argv, fk_catalog_find, "frenetkit list", 1)) return -1;
   o->order = 8;
   o->sides = 12;
   for (int i = 2; i < argc; i++) {
@@ -79,7 +81,7 @@ static int parse_options(int argc, char **argv, options *o) {
       return -1;
     }
   }
-  return 0;
+  return fk_curve_options_finish(&o->c);
 }
 
 /* 1/50 of the bounding box's diagonal: thin enough to follow the curve,
@@ -107,9 +109,9 @@ static int add_limits(const options *o, fk_report *r) {
   }
   /* 4000 samples of s = atan t keep consecutive frames of the twisted cubic
    * within a few degrees, far below the pi/2 where the lift is ambiguous. */
-  if (fk_limit_table(o->c.curve->alpha, o->c.params, o->order, N_inf, B_inf, t,
+  if (fk_limit_table(o->c.curve->alpha, o->c.ctx, o->order, N_inf, B_inf, t,
                      FK_LIMIT_ROWS, r->limits) != FK_OK ||
-      fk_limit_loop_lift(o->c.curve->alpha, o->c.params, o->order, *L, 4000,
+      fk_limit_loop_lift(o->c.curve->alpha, o->c.ctx, o->order, *L, 4000,
                          &r->loop_lift_closed, &r->loop_max_gap) != FK_OK) {
     fk_cli_error("%s: the frame cannot be computed far along the curve", o->c.curve->name);
     return -1;
@@ -127,7 +129,10 @@ int fk_cmd_analyze(int argc, char **argv) {
       return FK_EXIT_OK;
     }
   options o = {0};
-  if (parse_options(argc, argv, &o)) return FK_EXIT_USAGE;
+  if (parse_options(argc, argv, &o)) {
+    fk_curve_options_free(&o.c);
+    return FK_EXIT_USAGE;
+  }
 
   /* The frames are computed straight into the curve file's buffers. */
   fk_frames f;
@@ -135,10 +140,11 @@ int fk_cmd_analyze(int argc, char **argv) {
   char err[FK_PATH_MAX + 256];
   if (fk_frames_curve_poly(o.c.n, &curve_poly, &f, err, sizeof err) != FK_VTK_OK) {
     fk_cli_error("%s", err);
+    fk_curve_options_free(&o.c);
     return FK_EXIT_FAILURE;
   }
   double bad_t = 0;
-  fk_status st = fk_frames_compute_into(o.c.curve->alpha, o.c.params, o.c.t0, o.c.t1,
+  fk_status st = fk_frames_compute_into(o.c.curve->alpha, o.c.ctx, o.c.t0, o.c.t1,
                                         o.order, &f, &bad_t);
   int rc = FK_EXIT_FAILURE;
   fk_outset out = {0};
@@ -192,5 +198,6 @@ int fk_cmd_analyze(int argc, char **argv) {
 done:
   fk_outset_abort(&out);
   fk_vtk_poly_free(curve_poly); /* and with it the frames */
+  fk_curve_options_free(&o.c);
   return rc;
 }

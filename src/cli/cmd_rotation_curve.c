@@ -87,7 +87,7 @@ int fk_cmd_rotation_curve(int argc, char **argv) {
   }
   fk_curve_options o;
   if (fk_curve_options_init(&o, argc, argv, fk_rotation_catalog_find,
-                            "frenetkit rotation-curve --list"))
+                            "frenetkit rotation-curve --list", 0))
     return FK_EXIT_USAGE;
   for (int i = 2; i < argc; i++) {
     int shared = fk_curve_option(&o, argc, argv, &i);

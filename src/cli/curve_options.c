@@ -6,33 +6,101 @@
 #include "frenetkit/frames.h"
 
 const char fk_curve_options_help[] =
-    "  -p NAME=VALUE     set a curve parameter (repeatable)\n"
+    "  -p NAME=VALUE     set a curve parameter (repeatable; with expr: define one)\n"
     "  --range T0:T1     parameter range (default: the curve's)\n"
     "  -n SAMPLES        number of samples, 2..10000000 (default 1000)\n"
     "  -o DIR            output folder, created if missing (default output)\n"
     "  --name BASE       file name base (default: the curve's name)\n"
     "  --compression C   none, zlib, lz4 or lzma (default lz4)\n";
 
+static int ends_with(const char *s, const char *tail) {
+  size_t n = strlen(s), m = strlen(tail);
+  return n >= m && !strcmp(s + n - m, tail);
+}
+
+static void set_defaults(fk_curve_options *o) {
+  fk_curve_default_params(o->curve, o->params);
+  o->t0 = o->curve->t0;
+  o->t1 = o->curve->t1;
+}
+
 int fk_curve_options_init(fk_curve_options *o, int argc, char **argv,
-                          const fk_curve *(*find)(const char *), const char *list_hint) {
+                          const fk_curve *(*find)(const char *), const char *list_hint,
+                          int allow_formulas) {
+  memset(o, 0, sizeof *o);
+  o->n = 1000;
+  o->dir = "output";
+  o->compression = FK_VTK_LZ4;
   if (argc < 2 || argv[1][0] == '-') {
     fk_cli_error("no curve given: the first argument names it (try 'frenetkit %s --help')",
                  argv[0]);
     return -1;
+  }
+  if (allow_formulas && (ends_with(argv[1], ".fkc") || !strcmp(argv[1], "expr"))) {
+    if (!(o->expr = fk_expr_curve_create())) {
+      fk_cli_error("out of memory");
+      return -1;
+    }
+    o->ctx = o->expr;
+    o->name = "expr";
+    if (!strcmp(argv[1], "expr")) {
+      o->expr_mode = 1;
+      return 0;
+    }
+    if (fk_expr_curve_load(o->expr, argv[1]) != FK_OK ||
+        fk_fill_curve(o->expr, &o->expr_curve) != FK_OK) {
+      fk_cli_error("%s", fk_expr_curve_error(o->expr));
+      return -1;
+    }
+    o->curve = &o->expr_curve;
+    o->name = o->curve->name;
+    set_defaults(o);
+    return 0;
   }
   o->curve = find(argv[1]);
   if (!o->curve) {
     fk_cli_error("unknown curve '%s' (see '%s')", argv[1], list_hint);
     return -1;
   }
-  fk_curve_default_params(o->curve, o->params);
-  o->t0 = o->curve->t0;
-  o->t1 = o->curve->t1;
-  o->n = 1000;
-  o->dir = "output";
+  o->ctx = o->params;
   o->name = o->curve->name;
-  o->compression = FK_VTK_LZ4;
+  set_defaults(o);
   return 0;
+}
+
+int fk_curve_options_finish(fk_curve_options *o) {
+  if (!o->expr) return 0;
+  if (o->expr_mode) {
+    static const char *const axis[3] = {"--x", "--y", "--z"};
+    for (int k = 0; k < 3; k++)
+      if (!o->formula[k]) {
+        fk_cli_error("expr needs %s (and --x, --y, --z all three)", axis[k]);
+        return -1;
+      }
+    if (!o->range_given) {
+      fk_cli_error("expr needs --range T0:T1");
+      return -1;
+    }
+    if (fk_expr_curve_set(o->expr, o->formula[0], o->formula[1], o->formula[2]) != FK_OK ||
+        fk_expr_curve_set_range(o->expr, o->t0, o->t1) != FK_OK ||
+        fk_fill_curve(o->expr, &o->expr_curve) != FK_OK) {
+      fk_cli_error("%s", fk_expr_curve_error(o->expr));
+      return -1;
+    }
+    o->curve = &o->expr_curve;
+    fk_expr_curve_params(o->expr, o->params);
+    return 0;
+  }
+  if (fk_expr_curve_set_params(o->expr, o->params) != FK_OK) {
+    fk_cli_error("%s", fk_expr_curve_error(o->expr));
+    return -1;
+  }
+  return 0;
+}
+
+void fk_curve_options_free(fk_curve_options *o) {
+  fk_expr_curve_free(o->expr);
+  o->expr = NULL;
 }
 
 static int parse_param(fk_curve_options *o, const char *s) {
@@ -45,6 +113,15 @@ static int parse_param(fk_curve_options *o, const char *s) {
   }
   memcpy(name, s, len);
   name[len] = '\0';
+  if (o->expr_mode) { /* formulas: -p declares the parameter */
+    double v;
+    if (fk_parse_double(s, eq + 1, &v)) return -1;
+    if (fk_expr_curve_define(o->expr, name, v, NULL) != FK_OK) {
+      fk_cli_error("-p '%s': %s", s, fk_expr_curve_error(o->expr));
+      return -1;
+    }
+    return 0;
+  }
   int k = fk_curve_param_index(o->curve, name);
   if (k < 0) {
     fk_cli_error("curve '%s' has no parameter '%s'", o->curve->name, name);
@@ -58,7 +135,12 @@ int fk_curve_option(fk_curve_options *o, int argc, char **argv, int *i) {
   if (!strcmp(a, "-p")) {
     return (v = fk_option_value(argc, argv, i)) && !parse_param(o, v) ? 1 : -1;
   } else if (!strcmp(a, "--range")) {
+    o->range_given = 1;
     return (v = fk_option_value(argc, argv, i)) && !fk_parse_range(a, v, &o->t0, &o->t1) ? 1 : -1;
+  } else if (o->expr_mode && (!strcmp(a, "--x") || !strcmp(a, "--y") || !strcmp(a, "--z"))) {
+    if (!(v = fk_option_value(argc, argv, i))) return -1;
+    o->formula[a[2] - 'x'] = v;
+    return 1;
   } else if (!strcmp(a, "-n")) {
     return (v = fk_option_value(argc, argv, i)) &&
                    !fk_parse_size(a, v, 2, FK_FRAMES_MAX_SAMPLES, &o->n)

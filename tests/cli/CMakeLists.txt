@@ -8,7 +8,7 @@ endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/euler_quat.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/verify.cmake)
 foreach(group usage list bad_input no_partial_output analyze_helix
-              analyze_twisted_cubic analyze_viviani rotation_curve surface regressions threads)
+              analyze_twisted_cubic analyze_viviani rotation_curve surface regressions threads expr)
   add_test(NAME cli.${group}
     COMMAND ${FK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py
             $<TARGET_FILE:frenetkit_cli> ${group})
