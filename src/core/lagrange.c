@@ -48,31 +48,13 @@ static long long square_le(long long m, long long c) {
   return (d * d == m && d <= c) ? d : -1;
 }
 
-int fk_four_squares(long long n, long long out[4]) {
-  long long a, b, c, d, ra, rb, rc;
-  if (n < 0 || n > FK_FOUR_SQUARES_MAX) return 0;
-  for (a = fk_isqrt(n); a >= 0 && 4 * a * a >= n; a--) {
-    ra = n - a * a;
-    for (b = fk_isqrt(ra) < a ? fk_isqrt(ra) : a; b >= 0 && 3 * b * b >= ra; b--) {
-      rb = ra - b * b;
-      for (c = fk_isqrt(rb) < b ? fk_isqrt(rb) : b; c >= 0 && 2 * c * c >= rb; c--) {
-        rc = rb - c * c;
-        d = square_le(rc, c);
-        if (d >= 0) {
-          out[0] = a; out[1] = b; out[2] = c; out[3] = d;
-          return 1;
-        }
-      }
-    }
-  }
-  return 0; /* unreachable for n in the domain (Theorem 23.9) */
-}
-
-size_t fk_four_squares_all(long long n, long long (*out)[4], size_t max) {
+/* The representations n = a^2 + b^2 + c^2 + d^2 with a >= b >= c >= d >= 0,
+ * in decreasing a, b, c: the first min(count, max) go to out; the search
+ * ends after `stop` of them. a >= b >= c >= d forces a^2 >= n/4,
+ * b^2 >= (n - a^2)/3, c^2 >= rest/2. Returns the number found. */
+static size_t search(long long n, long long (*out)[4], size_t max, size_t stop) {
   long long a, b, c, d, ra, rb, rc;
   size_t count = 0;
-  if (n < 0 || n > FK_FOUR_SQUARES_ALL_MAX) return 0;
-  /* a >= b >= c >= d forces a^2 >= n/4, b^2 >= (n - a^2)/3, c^2 >= rest/2. */
   for (a = fk_isqrt(n); a >= 0 && 4 * a * a >= n; a--) {
     ra = n - a * a;
     for (b = fk_isqrt(ra) < a ? fk_isqrt(ra) : a; b >= 0 && 3 * b * b >= ra; b--) {
@@ -80,15 +62,25 @@ size_t fk_four_squares_all(long long n, long long (*out)[4], size_t max) {
       for (c = fk_isqrt(rb) < b ? fk_isqrt(rb) : b; c >= 0 && 2 * c * c >= rb; c--) {
         rc = rb - c * c;
         d = square_le(rc, c);
-        if (d >= 0) {
-          if (count < max) {
-            out[count][0] = a; out[count][1] = b;
-            out[count][2] = c; out[count][3] = d;
-          }
-          count++;
+        if (d < 0) continue;
+        if (count < max) {
+          out[count][0] = a; out[count][1] = b;
+          out[count][2] = c; out[count][3] = d;
         }
+        if (++count == stop) return count;
       }
     }
   }
   return count;
+}
+
+int fk_four_squares(long long n, long long out[4]) {
+  if (n < 0 || n > FK_FOUR_SQUARES_MAX) return 0;
+  /* 0 is unreachable for n in the domain (Theorem 23.9) */
+  return search(n, (long long (*)[4])out, 1, 1) == 1;
+}
+
+size_t fk_four_squares_all(long long n, long long (*out)[4], size_t max) {
+  if (n < 0 || n > FK_FOUR_SQUARES_ALL_MAX) return 0;
+  return search(n, out, max, (size_t)-1);
 }
