@@ -95,8 +95,11 @@ typedef struct fk_frames {
                        d/ds); Exercise 11's x = (tau, 0, kappa) v is v times it
                        in the frame's own coordinates */
   unsigned char *degenerate;
+  unsigned char *unverified; /* 1 where no step passed the check (diff.h):
+                                curvature_error, torsion_error, tangent_error
+                                and frame_error are then +infinity */
   /* summary */
-  size_t degenerate_count;
+  size_t degenerate_count, unverified_count;
   double so3_residual_max; /* max over regular samples of fk_so3_residual */
   /* Optional, set by the caller of fk_frames_compute_into or
    * fk_frames_from_samples_into (NULL: none): called now and then (every

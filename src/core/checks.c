@@ -6,6 +6,7 @@
 #include "frenetkit/frenet.h"
 #include "frenetkit/mat3.h"
 #include "frenetkit/quat.h"
+#include "frenetkit/step.h"
 #include "frenetkit/vec3.h"
 
 fk_closure fk_frames_closure(const fk_frames *f) {
@@ -50,12 +51,16 @@ int fk_lift_closed(fk_quat q_first, fk_quat q_last) {
   return fk_quat_dot(q_first, q_last) > 0.0;
 }
 
-/* The frame at t, by the toolkit's differentiation with its own step. */
+/* The frame at t, by the toolkit's differentiation with its own verified
+ * step (step.h). The limits are at |t| -> infinity, so the part of the
+ * curve that matters near t has the size |t| (at least 1). A jet that no
+ * step verifies gets infinite bars. */
 static fk_status frame_at(const fk_diff *d, fk_alpha_fn alpha, const void *ctx,
                           double t, fk_frenet *fr, fk_jet *jet) {
-  double h = fk_diff_auto_step(d, alpha, ctx, t);
-  if (isnan(h) || fk_diff_at(d, alpha, ctx, t, h, jet) != 0) return FK_ENONFINITE;
+  const int rc = fk_step_jet(d, alpha, ctx, t, fabs(t) > 1 ? fabs(t) : 1, jet);
+  if (rc < 0) return FK_ENONFINITE;
   fk_frenet_from_jet(jet, fr);
+  if (rc > 0) fr->N_error = fr->B_error = fr->T_error = INFINITY;
   return FK_OK;
 }
 

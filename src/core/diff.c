@@ -1,5 +1,6 @@
 #include "frenetkit/diff.h"
 
+#include <float.h>
 #include <math.h>
 
 #include "frenetkit/fornberg.h"
@@ -13,18 +14,42 @@
  * curve at every order (tests/unit/test_frames.c). */
 #define NOISE_K 6.0
 
-/* Probes for a single point (fk_diff_at): stencils shifted by a fraction
+/* NOISE_RATIO: the pooled probe at h may be at most this many times the
+ * one at h / 2. Noise gives a ratio near 1 (of two rms of 16 or more
+ * half-normal samples: above 4 with probability ~1e-6), a probe that sees
+ * the curve itself 2^2R >= 64. But rounding is relative: a component that
+ * passes through 0 has less of it on the narrower stencil, so the ratio is
+ * only read where the probe is above the values' own rounding,
+ * NOISE_FLOOR eps max|f| (a uniform rounding error of half an ulp has a
+ * standard deviation of 0.29 ulp <= 0.29 eps |f|; 4 is a margin). */
+#define NOISE_RATIO 2.0
+#define NOISE_FLOOR (4.0 * DBL_EPSILON)
+
+/* ARITH: the rounding of the arithmetic itself, which values that are
+ * exact (a linear component at nodes that are) leave as the only error:
+ * each difference is summed as sum_j w_j (f_j - f_0) (Sterbenz: f_j - f_0
+ * exact for nearby values), every term |w_j| |f_j - f_0| <= |w_j| |j| h
+ * times the largest slope, and a sum of n <= 7 such products with rounded
+ * weights is within gamma_(n+1) = 8 eps of their absolute sum. */
+#define ARITH (8.0 * DBL_EPSILON)
+
+/* HALF_TRUNC: the truncation estimate at h / 2 may be at most this
+ * fraction of the one at h (plus the rounding of both); the order predicts
+ * 2^-p <= 1/4. */
+#define HALF_TRUNC 0.5
+
+/* Probes for a single point (fk_diff_at_in): stencils shifted by a fraction
  * of h, whose rounding differs while the truncation does not. */
 #define PROBES 16
 
-/* c_p: step = c_p L. Measured as the step minimising the larger of the
- * relative curvature and torsion errors on the circular helix (L = 1),
- * checked on the twisted cubic and Viviani's curve (see the README's
- * accuracy table and tests/unit/test_diff.c). Index p / 2 - 1. */
-static const double step_constant[4] = {1.0e-3, 1.0e-2, 3.2e-2, 5.6e-2};
-
 static int half_width_of(int deriv, int order) {
   return deriv == 3 ? order / 2 + 1 : order / 2;
+}
+
+static double norm2(const double *x, int n) {
+  double s = 0;
+  for (int i = 0; i < n; i++) s += x[i] * x[i];
+  return sqrt(s);
 }
 
 int fk_diff_init(fk_diff *d, int order) {
@@ -45,6 +70,11 @@ int fk_diff_init(fk_diff *d, int order) {
       d2 += (wp - wq) * (wp - wq);
     }
     tmp.noise_gain[m - 1] = sqrt(s2) + 2.0 * sqrt(d2);
+    for (int k = 0; k < 2; k++) {
+      double a = 0;
+      for (int j = -R; j <= R; j++) a += fabs(tmp.w[m - 1][k][j + R]) * (j < 0 ? -j : j);
+      if (a > tmp.reach[m - 1]) tmp.reach[m - 1] = a;
+    }
   }
   /* The 2R-th difference: (-1)^j C(2R, R + j), j = -R..R. */
   double b2 = 0, c = 1, probe[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
@@ -69,73 +99,155 @@ int fk_diff_half_width(const fk_diff *d) { return d->half_width; }
  * e_j (half an ulp of t, pseudo-random in j but not independent: on some
  * stencils it has the shape of j^3 and passes through every difference as a
  * fake third derivative, invisible to the noise probe) moves the values by
- * alpha'(t + j h) e_j. Remove that to first order: with alpha'(t + j h) ~
- * D1 + D2 j h, subtract sum_j w_j e_j (D1 + D2 j h) from each unscaled sum
- * (and from the probe). What is left is O((j h)^2 |alpha^(3)| e_j), ~1e-5
- * of the effect. The weights' symmetry halves the sums: with e+_j = e_j +
+ * alpha'(t + j h) e_j. Remove that: with alpha'(t + j h) ~ D1 + D2 j h +
+ * D3 (j h)^2 / 2, subtract sum_j w_j e_j alpha'(t + j h) from each unscaled
+ * sum (and from the probe). What is left is O((j h)^3 |alpha^(4)| e_j); the
+ * second-order term matters far from t = 0 (at t = 1e4, e_j ~ 1e-12, and
+ * (j h)^2 / 2 ~ 0.3 at order 8's steps: without it the probe sees 1e-13 of
+ * node rounding where the values' own noise is 1e-16). The weights' symmetry halves the sums: with e+_j = e_j +
  * e_-j and e-_j = e_j - e_-j (j >= 1), an odd stencil has sum w e =
  * sum w_j e-_j and sum w e j = sum w_j j e+_j, an even one the reverse (plus
  * its centre). a[m][k] are the unscaled sums of derivative m + 1, order
- * p + 2k, per component. */
+ * p + 2k, per component; e[2 j] is node j's error (the fine layout). */
 static void remove_node_error(const fk_diff *d, const double *e, double h,
                               double *a[3][2], double nu[3]) {
   const int R = d->half_width;
   /* per packed stencil (pack's order: odd, odd, even, even, odd, odd,
    * even): sum w e and sum w e j */
   const double *W0 = d->pack[0];
-  double s0[7] = {0, 0, W0[2] * e[R], W0[3] * e[R], 0, 0, W0[6] * e[R]};
-  double s1[7] = {0, 0, 0, 0, 0, 0, 0};
+  double s0[7] = {0, 0, W0[2] * e[0], W0[3] * e[0], 0, 0, W0[6] * e[0]};
+  double s1[7] = {0, 0, 0, 0, 0, 0, 0}, s2[7] = {0, 0, 0, 0, 0, 0, 0};
   for (int j = 1; j <= R; j++) {
-    const double ep = e[R + j] + e[R - j], em = e[R + j] - e[R - j];
-    const double jep = j * ep, jem = j * em, *W = d->pack[j];
-    s0[0] += W[0] * em; s1[0] += W[0] * jep;
-    s0[1] += W[1] * em; s1[1] += W[1] * jep;
-    s0[2] += W[2] * ep; s1[2] += W[2] * jem;
-    s0[3] += W[3] * ep; s1[3] += W[3] * jem;
-    s0[4] += W[4] * em; s1[4] += W[4] * jep;
-    s0[5] += W[5] * em; s1[5] += W[5] * jep;
-    s0[6] += W[6] * ep; s1[6] += W[6] * jem;
+    const double ep = e[2 * j] + e[-2 * j], em = e[2 * j] - e[-2 * j];
+    const double jep = j * ep, jem = j * em, jjep = j * jep, jjem = j * jem, *W = d->pack[j];
+    for (int k = 0; k < 7; k++) {
+      const int odd = k == 0 || k == 1 || k == 4 || k == 5;
+      s0[k] += W[k] * (odd ? em : ep);
+      s1[k] += W[k] * (odd ? jep : jem);
+      s2[k] += W[k] * (odd ? jjem : jjep);
+    }
   }
   for (int c = 0; c < 3; c++) {
-    const double D1 = a[0][0][c] / h, D2 = a[1][0][c] / (h * h);
+    const double D1 = a[0][0][c] / h, D2 = a[1][0][c] / (h * h), D3 = a[2][0][c] / (h * h * h);
     for (int m = 0; m < 3; m++)
       for (int k = 0; k < 2; k++)
-        a[m][k][c] -= s0[2 * m + k] * D1 + s1[2 * m + k] * h * D2;
-    nu[c] -= s0[6] * D1 + s1[6] * h * D2;
+        a[m][k][c] -= s0[2 * m + k] * D1 + s1[2 * m + k] * h * D2 + s2[2 * m + k] * h * h * 0.5 * D3;
+    nu[c] -= s0[6] * D1 + s1[6] * h * D2 + s2[6] * h * h * 0.5 * D3;
   }
 }
 
-void fk_diff_apply(const fk_diff *d, const fk_vec3 *centre, long stride,
-                   const double *node_error, double t, double h, fk_jet *out) {
+/* D_p(h/2) and D_q(h/2) for m = 1..3 (unscaled: multiply by (2/h)^m), from
+ * the fine nodes |i| <= R (the same weights as at h, on the half-spaced
+ * nodes), with their node errors removed as above (D1, D2 from the main
+ * stencil). out[m][k][c]: derivative m + 1, order p + 2 k, component c. */
+static void half_step_sums(const fk_diff *d, const fk_vec3 *f, const double *e,
+                           const double D[3][3], double h, double out[3][2][3]) {
+  const int R = d->half_width;
+  for (int mk = 0; mk < 6; mk++) {
+    const int m = mk / 2, k = mk % 2;
+    const double *w = d->w[m][k] + R;
+    const int r = half_width_of(m + 1, d->order + 2 * k), odd = (m + 1) % 2;
+    const double sg = odd ? -1.0 : 1.0;
+    double s[3] = {0, 0, 0};
+    const fk_vec3 c0 = odd ? (fk_vec3){0, 0, 0} : f[0]; /* even: f_i - f_0 (ARITH) */
+    for (int i = 1; i <= r; i++) {
+      s[0] += w[i] * ((f[i].x - c0.x) + sg * (f[-i].x - c0.x));
+      s[1] += w[i] * ((f[i].y - c0.y) + sg * (f[-i].y - c0.y));
+      s[2] += w[i] * ((f[i].z - c0.z) + sg * (f[-i].z - c0.z));
+    }
+    if (e) {
+      double s0 = 0, s1 = 0, s2 = 0; /* sum w e x^k, x = i h / 2 */
+      for (int i = -r; i <= r; i++) {
+        const double x = i * 0.5 * h;
+        s0 += w[i] * e[i];
+        s1 += w[i] * e[i] * x;
+        s2 += w[i] * e[i] * x * x * 0.5;
+      }
+      for (int c = 0; c < 3; c++) s[c] -= s0 * D[0][c] + s1 * D[1][c] + s2 * D[2][c];
+    }
+    for (int c = 0; c < 3; c++) out[m][k][c] = s[c];
+  }
+}
+
+/* The 2R-th difference at h / 2 on the fine nodes |i| <= R (one noise
+ * sample at half the step: noise does not change with h, a signal in the
+ * probe falls by 2^2R), node errors removed as above. */
+static fk_vec3 half_probe(const fk_diff *d, const fk_vec3 *f, const double *e,
+                          const double D[3][3], double h) {
+  const int R = d->half_width;
+  double nu[3] = {0, 0, 0};
+  for (int i = -R; i <= R; i++) {
+    const double c = d->pack[i < 0 ? -i : i][6];
+    nu[0] += c * (f[i].x - f[0].x), nu[1] += c * (f[i].y - f[0].y), nu[2] += c * (f[i].z - f[0].z);
+    if (e) {
+      const double x = i * 0.5 * h;
+      for (int k = 0; k < 3; k++) nu[k] -= c * e[i] * (D[0][k] + D[1][k] * x + D[2][k] * x * x * 0.5);
+    }
+  }
+  const double nb = 1.0 / d->probe_norm;
+  return (fk_vec3){fabs(nu[0]) * nb, fabs(nu[1]) * nb, fabs(nu[2]) * nb};
+}
+
+/* The arithmetic's rounding (ARITH) at h and h / 2, from the stencils'
+ * reach sum |w_j| |x_j| (central: of the unit stencil, so times h^(1-m);
+ * one-sided: absolute, unit = 0) and the largest slope over a stencil of
+ * half-width w, |D1| + w |D2| + w^2 |D3| / 2, per component. */
+static void set_arith(fk_jet *j, double w, const double reach[3], const double half_reach[3],
+                      int unit) {
+  const fk_vec3 s1 = j->d[1], s2 = j->d[2], s3 = j->d[3];
+  const fk_vec3 slope = {fabs(s1.x) + w * fabs(s2.x) + 0.5 * w * w * fabs(s3.x),
+                         fabs(s1.y) + w * fabs(s2.y) + 0.5 * w * w * fabs(s3.y),
+                         fabs(s1.z) + w * fabs(s2.z) + 0.5 * w * w * fabs(s3.z)};
+  for (int m = 1; m <= 3; m++) {
+    const double hm = unit ? pow(j->h, 1 - m) : 1, hh = unit ? pow(0.5 * j->h, 1 - m) : 1;
+    j->arith[m] = fk_vec3_scale(slope, ARITH * reach[m - 1] * hm);
+    j->half_arith[m] = fk_vec3_scale(slope, ARITH * half_reach[m - 1] * hh);
+  }
+}
+
+void fk_diff_apply(const fk_diff *d, const fk_vec3 *fine, const double *fine_error,
+                   double t, double h, fk_jet *out) {
   const int R = d->half_width;
   /* One pass over the symmetric pairs: odd derivatives need only the
    * differences f(t + jh) - f(t - jh), even ones (and the noise probe) the
    * sums, which halves the multiplications; all seven sums at once, in
    * scalars the compiler keeps in registers. */
-  const fk_vec3 f0 = centre[0];
-  const double *W0 = d->pack[0];
+  const fk_vec3 f0 = fine[0];
   double a1p[3] = {0, 0, 0}, a1q[3] = {0, 0, 0}, a3p[3] = {0, 0, 0}, a3q[3] = {0, 0, 0};
-  double a2p[3] = {W0[2] * f0.x, W0[2] * f0.y, W0[2] * f0.z};
-  double a2q[3] = {W0[3] * f0.x, W0[3] * f0.y, W0[3] * f0.z};
-  double nu[3] = {W0[6] * f0.x, W0[6] * f0.y, W0[6] * f0.z};
+  /* even stencils (and the probe) as sum_j w_j (f_j - f_0): their weights
+   * sum to 0, and the differences do not carry the size of f (ARITH) */
+  double a2p[3] = {0, 0, 0}, a2q[3] = {0, 0, 0}, nu[3] = {0, 0, 0};
   for (int j = 1; j <= R; j++) {
-    const fk_vec3 p = centre[j * stride], m = centre[-j * stride];
+    const fk_vec3 p = fine[2 * j], m = fine[-2 * j];
     const double *W = d->pack[j];
-#define FK_ACC(c, P, M)                                                        \
+#define FK_ACC(c, P, M, F0)                                                    \
   do {                                                                         \
-    const double s = P + M, q = P - M;                                         \
+    const double s = (P - F0) + (M - F0), q = P - M;                           \
     a1p[c] += W[0] * q; a1q[c] += W[1] * q;                                    \
     a2p[c] += W[2] * s; a2q[c] += W[3] * s;                                    \
     a3p[c] += W[4] * q; a3q[c] += W[5] * q;                                    \
     nu[c] += W[6] * s;                                                         \
   } while (0)
-    FK_ACC(0, p.x, m.x);
-    FK_ACC(1, p.y, m.y);
-    FK_ACC(2, p.z, m.z);
+    FK_ACC(0, p.x, m.x, f0.x);
+    FK_ACC(1, p.y, m.y, f0.y);
+    FK_ACC(2, p.z, m.z, f0.z);
 #undef FK_ACC
   }
   double *a[3][2] = {{a1p, a1q}, {a2p, a2q}, {a3p, a3q}};
-  if (node_error) remove_node_error(d, node_error, h, a, nu);
+  if (fine_error) remove_node_error(d, fine_error, h, a, nu);
+  const double h2 = h * h, h3 = h2 * h;
+  const double D[3][3] = {{a1p[0] / h, a1p[1] / h, a1p[2] / h},
+                          {a2p[0] / h2, a2p[1] / h2, a2p[2] / h2},
+                          {a3p[0] / h3, a3p[1] / h3, a3p[2] / h3}};
+  double half[3][2][3];
+  half_step_sums(d, fine, fine_error, D, h, half);
+  out->noise_half = half_probe(d, fine, fine_error, D, h);
+  out->size = (fk_vec3){0, 0, 0};
+  for (int j = -R; j <= R; j++) {
+    const fk_vec3 v = fine[2 * j];
+    out->size = (fk_vec3){fmax(out->size.x, fabs(v.x)), fmax(out->size.y, fabs(v.y)),
+                          fmax(out->size.z, fabs(v.z))};
+  }
 
   out->t = t;
   out->h = h;
@@ -147,20 +259,48 @@ void fk_diff_apply(const fk_diff *d, const fk_vec3 *centre, long stride,
   double scale = 1.0;
   for (int m = 0; m < 3; m++) {
     scale *= inv_h;
-    const double *p = a[m][0], *q = a[m][1];
+    const double *p = a[m][0], *q = a[m][1], *hp = half[m][0], *hq = half[m][1];
+    const double hs = ldexp(scale, m + 1);
     out->d[m + 1] = (fk_vec3){p[0] * scale, p[1] * scale, p[2] * scale};
     out->trunc[m + 1] = (fk_vec3){2 * scale * fabs(p[0] - q[0]), 2 * scale * fabs(p[1] - q[1]),
                                   2 * scale * fabs(p[2] - q[2])};
+    out->half[m + 1] = (fk_vec3){hp[0] * hs, hp[1] * hs, hp[2] * hs};
+    out->half_trunc[m + 1] = (fk_vec3){2 * hs * fabs(hp[0] - hq[0]), 2 * hs * fabs(hp[1] - hq[1]),
+                                       2 * hs * fabs(hp[2] - hq[2])};
+    out->gain[m + 1] = d->noise_gain[m];
   }
+  set_arith(out, R * h, d->reach, d->reach, 1);
 }
 
-void fk_diff_bound(const fk_diff *d, fk_jet *jet, fk_vec3 sigma) {
+void fk_diff_bound(const fk_diff *d, fk_jet *jet, fk_vec3 sigma, fk_vec3 sigma_half) {
+  (void)d; /* the gains travel with the jet */
   double hm = 1.0;
   jet->err[0] = fk_vec3_scale(sigma, NOISE_K);
+  /* the probe is noise, not the curve: it does not fall with the step */
+  const fk_vec3 floor = fk_vec3_scale(jet->size, NOISE_FLOOR);
+  jet->verified = !(sigma.x > NOISE_RATIO * sigma_half.x && sigma.x > floor.x) &&
+                  !(sigma.y > NOISE_RATIO * sigma_half.y && sigma.y > floor.y) &&
+                  !(sigma.z > NOISE_RATIO * sigma_half.z && sigma.z > floor.z);
   for (int m = 1; m <= 3; m++) {
     hm *= jet->h;
-    jet->err[m] = fk_vec3_add(jet->trunc[m],
-                              fk_vec3_scale(sigma, NOISE_K * d->noise_gain[m - 1] / hm));
+    const fk_vec3 noise = fk_vec3_scale(sigma, NOISE_K * jet->gain[m] / hm);
+    jet->err[m] = fk_vec3_add(fk_vec3_add(jet->trunc[m], noise), jet->arith[m]);
+    /* the check: the jet at h / 2 (noise 2^m times larger) within the sum
+     * of the two bars */
+    const fk_vec3 half_err = fk_vec3_add(fk_vec3_add(jet->half_trunc[m], jet->half_arith[m]),
+                                         fk_vec3_scale(noise, ldexp(1.0, m)));
+    const fk_vec3 tol = fk_vec3_add(jet->err[m], half_err);
+    /* and the truncation falls with the step as its order says, 2^-p,
+     * here with a factor 2^(p-1) to spare: a bar that does not fall (a
+     * singularity at t, where every step's error is self-similar) is not a
+     * truncation error of order p */
+    if (!(fk_vec3_norm(jet->half_trunc[m]) <=
+          HALF_TRUNC * fk_vec3_norm(jet->trunc[m]) + fk_vec3_norm(half_err) -
+              fk_vec3_norm(jet->half_trunc[m])))
+      jet->verified = 0;
+    const fk_vec3 gap = fk_vec3_sub(jet->d[m], jet->half[m]);
+    if (!(fabs(gap.x) <= tol.x && fabs(gap.y) <= tol.y && fabs(gap.z) <= tol.z))
+      jet->verified = 0;
   }
 }
 
@@ -174,10 +314,15 @@ static double rms(const double *x, size_t stride, size_t n) {
   return m * sqrt(s / (double)n);
 }
 
-fk_vec3 fk_diff_pool_noise(const fk_jet *jets, size_t n) {
-  const size_t stride = sizeof *jets / sizeof(double);
-  return (fk_vec3){rms(&jets[0].noise.x, stride, n), rms(&jets[0].noise.y, stride, n),
-                   rms(&jets[0].noise.z, stride, n)};
+static fk_vec3 pool(const fk_vec3 *first, size_t n) {
+  const size_t stride = sizeof(fk_jet) / sizeof(double);
+  return (fk_vec3){rms(&first->x, stride, n), rms(&first->y, stride, n), rms(&first->z, stride, n)};
+}
+
+fk_vec3 fk_diff_pool_noise(const fk_jet *jets, size_t n) { return pool(&jets[0].noise, n); }
+
+fk_vec3 fk_diff_pool_noise_half(const fk_jet *jets, size_t n) {
+  return pool(&jets[0].noise_half, n);
 }
 
 fk_vec3 fk_diff_pool_two(fk_vec3 a, size_t na, fk_vec3 b, size_t nb) {
@@ -193,79 +338,256 @@ fk_vec3 fk_diff_pool_two(fk_vec3 a, size_t na, fk_vec3 b, size_t nb) {
   return (fk_vec3){r[0], r[1], r[2]};
 }
 
-/* The stencil at t alone: the jet with its own single noise sample. */
-static int stencil_at(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, double t,
-                      double h, fk_jet *out) {
-  fk_vec3 f[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
-  double e[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
-  const int R = d->half_width;
-  for (int j = -R; j <= R; j++) {
-    const double node = t + j * h;
-    e[j + R] = (node - t) - j * h; /* node - t is exact (Sterbenz) */
-    f[j + R] = alpha(node, ctx);
-    if (!isfinite(f[j + R].x) || !isfinite(f[j + R].y) || !isfinite(f[j + R].z))
-      return -1;
+static int finite3(fk_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }
+
+/* The single-point evaluation (fk_diff_at_in): alpha at a node, with the
+ * range rule. Returns 0 (finite), 1 (not finite outside [lo, hi]: the
+ * stencil must move inside) or -1 (not finite inside: *bad gets it). */
+typedef struct point_eval {
+  fk_alpha_fn alpha;
+  const void *ctx;
+  double lo, hi;
+  double bad_t;
+} point_eval;
+
+static int eval_node(point_eval *pe, double x, fk_vec3 *f) {
+  *f = pe->alpha(x, pe->ctx);
+  if (finite3(*f)) return 0;
+  if (x >= pe->lo && x <= pe->hi) {
+    pe->bad_t = x;
+    return -1;
   }
-  fk_diff_apply(d, f + R, 1, e, t, h, out);
-  fk_diff_bound(d, out, out->noise);
+  return 1;
+}
+
+/* The central stencil's fine values at t (and their node errors). */
+static int central_values(const fk_diff *d, point_eval *pe, double t, double h, fk_vec3 *f,
+                          double *e) {
+  const int R = d->half_width;
+  for (int i = -2 * R; i <= 2 * R; i++) {
+    if (i % 2 && (i > R || i < -R)) continue;
+    const double node = t + i * 0.5 * h;
+    e[i] = (node - t) - i * 0.5 * h; /* node - t is exact (Sterbenz) */
+    const int rc = eval_node(pe, node, &f[i]);
+    if (rc) return rc;
+  }
+  return 0;
+}
+
+int fk_diff_eval(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, double t,
+                 double h, double lo, double hi, fk_vec3 *f, double *e, double *bad_t) {
+  point_eval pe = {.alpha = alpha, .ctx = ctx, .lo = lo, .hi = hi, .bad_t = t};
+  const int rc = central_values(d, &pe, t, h, f, e);
+  if (rc < 0 && bad_t) *bad_t = pe.bad_t;
+  return rc;
+}
+
+/* One noise sample at t' = t + dt with step h and one with h / 2: the 2R-th
+ * differences, no jet, the rounding of the nodes removed as above with the
+ * derivatives of the jet at t (slope f'(t' + x) ~ D1 + D2 y + D3 y^2 / 2,
+ * y = t' + x - t). */
+static int probe_at(const fk_diff *d, point_eval *pe, const fk_jet *at, double dt, double h,
+                    fk_vec3 *noise, fk_vec3 *noise_half) {
+  const int R = d->half_width;
+  const double t = at->t, tp = t + dt, y0 = tp - t;
+  double nu[3] = {0, 0, 0}, nh[3] = {0, 0, 0};
+  fk_vec3 f0 = {0, 0, 0};
+  for (int i = -2 * R; i <= 2 * R; i++) {
+    if (i % 2 && (i > R || i < -R)) continue;
+    fk_vec3 f;
+    const double node = tp + i * 0.5 * h, x = i * 0.5 * h;
+    const int rc = eval_node(pe, node, &f);
+    if (rc) return rc;
+    const double e = (node - tp) - x, y = y0 + x;
+    const fk_vec3 slope = {at->d[1].x + at->d[2].x * y + at->d[3].x * y * y * 0.5,
+                           at->d[1].y + at->d[2].y * y + at->d[3].y * y * y * 0.5,
+                           at->d[1].z + at->d[2].z * y + at->d[3].z * y * y * 0.5};
+    f = fk_vec3_sub(f, fk_vec3_scale(slope, e)); /* the value at the ideal node */
+    if (i == -2 * R) f0 = f; /* differences from one value (ARITH) */
+    f = fk_vec3_sub(f, f0);
+    if (i % 2 == 0) {
+      const double c = d->pack[i < 0 ? -i / 2 : i / 2][6];
+      nu[0] += c * f.x, nu[1] += c * f.y, nu[2] += c * f.z;
+    }
+    if (i >= -R && i <= R) {
+      const double c = d->pack[i < 0 ? -i : i][6];
+      nh[0] += c * f.x, nh[1] += c * f.y, nh[2] += c * f.z;
+    }
+  }
+  const double nb = 1.0 / d->probe_norm;
+  *noise = (fk_vec3){fabs(nu[0]) * nb, fabs(nu[1]) * nb, fabs(nu[2]) * nb};
+  *noise_half = (fk_vec3){fabs(nh[0]) * nb, fabs(nh[1]) * nb, fabs(nh[2]) * nb};
+  return 0;
+}
+
+/* Weights of derivative m on the `use` nodes of x[0..n-1] nearest 0 (the
+ * jet's point), scattered into w (zero elsewhere). Returns 0, or -1. */
+static int nearest_weights(const double *x, int n, int use, int m, double *w) {
+  int idx[FK_DIFF_MAX_FINE];
+  double xs[FK_DIFF_MAX_FINE], ws[FK_DIFF_MAX_FINE];
+  for (int i = 0; i < n; i++) idx[i] = i, w[i] = 0;
+  for (int i = 1; i < n; i++) /* insertion sort by distance: n <= 25 */
+    for (int k = i; k > 0 && fabs(x[idx[k]]) < fabs(x[idx[k - 1]]); k--) {
+      int s = idx[k];
+      idx[k] = idx[k - 1];
+      idx[k - 1] = s;
+    }
+  for (int i = 0; i < use; i++) xs[i] = x[idx[i]];
+  if (fk_fornberg_weights(0.0, xs, use, m, ws) != 0) return -1;
+  for (int i = 0; i < use; i++) w[idx[i]] = ws[i];
+  return 0;
+}
+
+/* The jet at t from a stencil inside [lo, hi]: the 2R + 1 nodes t + (j + s) h
+ * with the integer shift s nearest 0 that fits, or, where none fits, the
+ * 2R + 1 nodes from the nearer end; and their midpoints. Fornberg's weights
+ * on the exact offsets (so no node error to remove): order p on the p + m
+ * nodes nearest t, order p + 2 on p + m + 2, the half step on the p + m
+ * nearest fine nodes. */
+static int one_sided(const fk_diff *d, point_eval *pe, double t, double h, fk_jet *out) {
+  const int R = d->half_width, nm = 2 * R + 1, nf = 4 * R + 1, p = d->order;
+  const double lo = pe->lo, hi = pe->hi;
+  const double smin = ceil((lo - t) / h) + R, smax = floor((hi - t) / h) - R;
+  double base, ideal; /* node 0, and its offset from t before rounding */
+  if (smin <= smax) {
+    ideal = ((smin > 0 ? smin : (smax < 0 ? smax : 0)) - R) * h;
+    base = t + ideal;
+  } else if (2 * R * h <= (hi - lo) * (1 + 4 * DBL_EPSILON)) { /* h_max: exactly */
+    base = t - lo < hi - t ? lo : hi - 2 * R * h;
+    ideal = base - t;
+  } else {
+    pe->bad_t = t;
+    return -1;
+  }
+  double x[FK_DIFF_MAX_FINE];
+  fk_vec3 f[FK_DIFF_MAX_FINE];
+  int at_t = -1;
+  for (int i = 0; i < nf; i++) {
+    double node = base + 0.5 * i * h;
+    node = node < lo ? lo : (node > hi ? hi : node); /* rounding past an end */
+    x[i] = node - t;
+    if (x[i] == 0) at_t = i;
+    if (eval_node(pe, node, &f[i]) != 0) {
+      if (!(pe->bad_t >= lo)) pe->bad_t = node;
+      return -1;
+    }
+  }
+  if (at_t >= 0) out->d[0] = f[at_t];
+  else if (eval_node(pe, t, &out->d[0]) != 0) return -1;
+  out->size = (fk_vec3){0, 0, 0};
+  for (int i = 0; i < nf; i++)
+    out->size = (fk_vec3){fmax(out->size.x, fabs(f[i].x)), fmax(out->size.y, fabs(f[i].y)),
+                          fmax(out->size.z, fabs(f[i].z))};
+  double eps[FK_DIFF_MAX_FINE]; /* each node's rounding: x_i - (ideal + i h / 2) */
+  for (int i = 0; i < nf; i++) eps[i] = x[i] - (ideal + 0.5 * i * h);
+  double xm[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
+  for (int j = 0; j < nm; j++) xm[j] = x[2 * j];
+  double nu[3] = {0, 0, 0}, nh[3] = {0, 0, 0}; /* nh: on the fine nodes R..3R, at h / 2 */
+  for (int i = 0; i <= 2 * R; i++) {
+    const double c = d->pack[i < R ? R - i : i - R][6];
+    const fk_vec3 a = fk_vec3_sub(f[2 * i], f[0]), b = fk_vec3_sub(f[R + i], f[0]);
+    nu[0] += c * a.x, nu[1] += c * a.y, nu[2] += c * a.z;
+    nh[0] += c * b.x, nh[1] += c * b.y, nh[2] += c * b.z;
+  }
+  const double nb = 1.0 / d->probe_norm;
+  out->t = t;
+  out->h = h;
+  double reach[3] = {0, 0, 0}, half_reach[3] = {0, 0, 0};
+  for (int m = 1; m <= 3; m++) {
+    double wp[2 * FK_DIFF_MAX_HALF_WIDTH + 1], wq[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
+    double hp[FK_DIFF_MAX_FINE], hq[FK_DIFF_MAX_FINE];
+    if (nearest_weights(xm, nm, p + m, m, wp) != 0 ||
+        nearest_weights(xm, nm, p + m + 2, m, wq) != 0 ||
+        nearest_weights(x, nf, p + m, m, hp) != 0 || nearest_weights(x, nf, p + m + 2, m, hq) != 0)
+      return -1;
+    fk_vec3 D = {0, 0, 0}, Q = {0, 0, 0}, H = {0, 0, 0}, HQ = {0, 0, 0};
+    for (int j = 0; j < nm; j++) { /* weights summing to 0: f - f(t) (ARITH) */
+      const fk_vec3 v = fk_vec3_sub(f[2 * j], out->d[0]);
+      D = fk_vec3_add(D, fk_vec3_scale(v, wp[j]));
+      Q = fk_vec3_add(Q, fk_vec3_scale(v, wq[j]));
+      reach[m - 1] += fmax(fabs(wp[j]), fabs(wq[j])) * fabs(xm[j]);
+    }
+    for (int i = 0; i < nf; i++) {
+      const fk_vec3 v = fk_vec3_sub(f[i], out->d[0]);
+      H = fk_vec3_add(H, fk_vec3_scale(v, hp[i]));
+      HQ = fk_vec3_add(HQ, fk_vec3_scale(v, hq[i]));
+      half_reach[m - 1] += fmax(fabs(hp[i]), fabs(hq[i])) * fabs(x[i]);
+    }
+    const fk_vec3 e = fk_vec3_sub(D, Q), eh = fk_vec3_sub(H, HQ);
+    out->d[m] = D;
+    out->trunc[m] = (fk_vec3){2 * fabs(e.x), 2 * fabs(e.y), 2 * fabs(e.z)};
+    out->half[m] = H;
+    out->half_trunc[m] = (fk_vec3){2 * fabs(eh.x), 2 * fabs(eh.y), 2 * fabs(eh.z)};
+    /* the gain in units of h^-m, as the central stencil's */
+    const double hm = pow(h, m);
+    double wpu[2 * FK_DIFF_MAX_HALF_WIDTH + 1], dq[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
+    for (int j = 0; j < nm; j++) {
+      wpu[j] = wp[j] * hm;
+      dq[j] = (wp[j] - wq[j]) * hm;
+    }
+    out->gain[m] = norm2(wpu, nm) + 2.0 * norm2(dq, nm);
+  }
+  set_arith(out, 2 * R * h, reach, half_reach, 0);
+  /* The probes assume equally spaced nodes: remove the rounding of the
+   * nodes from them to first order, as fk_diff_apply does. */
+  const double D1[3] = {out->d[1].x, out->d[1].y, out->d[1].z};
+  const double D2[3] = {out->d[2].x, out->d[2].y, out->d[2].z};
+  for (int i = 0; i <= 2 * R; i++) {
+    const double c = d->pack[i < R ? R - i : i - R][6];
+    for (int k = 0; k < 3; k++) {
+      nu[k] -= c * eps[2 * i] * (D1[k] + D2[k] * x[2 * i]);
+      nh[k] -= c * eps[R + i] * (D1[k] + D2[k] * x[R + i]);
+    }
+  }
+  out->noise = (fk_vec3){fabs(nu[0]) * nb, fabs(nu[1]) * nb, fabs(nu[2]) * nb};
+  out->noise_half = (fk_vec3){fabs(nh[0]) * nb, fabs(nh[1]) * nb, fabs(nh[2]) * nb};
+  return 0;
+}
+
+int fk_diff_at_in(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, double t,
+                  double h, double lo, double hi, int inside, fk_jet *out,
+                  double *bad_t) {
+  point_eval pe = {.alpha = alpha, .ctx = ctx, .lo = lo, .hi = hi, .bad_t = t};
+  fk_vec3 fbuf[FK_DIFF_MAX_FINE];
+  double ebuf[FK_DIFF_MAX_FINE];
+  const int R = d->half_width;
+  fk_vec3 *f = fbuf + 2 * R;
+  double *e = ebuf + 2 * R;
+  /* central where it fits in the range, or may leave it */
+  const int fits = t - R * h >= lo && t + R * h <= hi;
+  int rc = inside && !fits ? 1 : central_values(d, &pe, t, h, f, e);
+  const int central = rc == 0;
+  if (central) fk_diff_apply(d, f, e, t, h, out);
+  else if (rc > 0) rc = one_sided(d, &pe, t, h, out);
+  if (rc < 0) {
+    if (bad_t) *bad_t = pe.bad_t;
+    return -1;
+  }
+  /* fresh rounding: the same stencil shifted by fractions of h (inward,
+   * for a one-sided one, where it fits) */
+  fk_jet pool[PROBES];
+  size_t np = 0;
+  pool[np++] = *out;
+  for (int s = 1; s < PROBES; s++) {
+    const double dt = h * s / (2.0 * PROBES);
+    int r;
+    if (central) {
+      r = probe_at(d, &pe, out, dt, h, &pool[np].noise, &pool[np].noise_half);
+      if (r < 0) {
+        if (bad_t) *bad_t = pe.bad_t;
+        return -1;
+      }
+    } else {
+      point_eval q = pe;
+      r = one_sided(d, &q, t + (t - lo < hi - t ? dt : -dt), h, &pool[np]);
+    }
+    if (r == 0) np++;
+  }
+  fk_diff_bound(d, out, fk_diff_pool_noise(pool, np), fk_diff_pool_noise_half(pool, np));
   return 0;
 }
 
 int fk_diff_at(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, double t,
                double h, fk_jet *out) {
-  fk_jet probe[PROBES];
-  if (stencil_at(d, alpha, ctx, t, h, &probe[0]) != 0) return -1;
-  for (int s = 1; s < PROBES; s++) /* shifts of h/(2 PROBES): fresh rounding */
-    if (stencil_at(d, alpha, ctx, t + h * s / (2.0 * PROBES), h, &probe[s]) != 0) return -1;
-  *out = probe[0];
-  fk_diff_bound(d, out, fk_diff_pool_noise(probe, PROBES));
-  return 0;
-}
-
-/* fk_diff_auto_step_in: a pilot is taken again at the size it found when
- * that size is more than PILOT_COARSEN times its own (a factor 4 is the
- * spread frames.c tolerates between pilots), at most PILOT_ROUNDS times
- * (from size 1 to the earth's radius, 6e6, takes 4: 332, 1e5, 6e6 m). */
-#define PILOT_COARSEN 4.0
-#define PILOT_ROUNDS 4
-
-/* L clamped to [1e-3 s, 1e3 s] for a parameter of size s. */
-static double scale_at_size(const fk_jet *pilot, double s) {
-  double v1 = fk_vec3_norm(pilot->d[1]);
-  double v2 = fk_vec3_norm(pilot->d[2]);
-  double v3 = sqrt(v1 * fk_vec3_norm(pilot->d[3]));
-  double den = v2 > v3 ? v2 : v3;
-  double lo = 1e-3 * s, hi = 1e3 * s;
-  if (!(den > 0.0)) return v1 > 0.0 ? hi : lo;
-  double L = v1 / den;
-  return L < lo ? lo : (L > hi ? hi : L);
-}
-
-double fk_diff_scale(const fk_jet *pilot, double t) {
-  return scale_at_size(pilot, fabs(t) > 1.0 ? fabs(t) : 1.0);
-}
-
-double fk_diff_step(const fk_diff *d, double scale) {
-  return step_constant[d->order / 2 - 1] * scale;
-}
-
-double fk_diff_auto_step_in(const fk_diff *d, fk_alpha_fn alpha, const void *ctx,
-                            double t, double span) {
-  fk_jet pilot;
-  double size = fabs(t) > 1.0 ? fabs(t) : 1.0;
-  if (stencil_at(d, alpha, ctx, t, fk_diff_step(d, size), &pilot) != 0) return NAN;
-  double L = scale_at_size(&pilot, size);
-  /* A pilot much finer than the scale it finds sees mostly rounding (it
-   * underestimates L): look again at the size found, up to the span. */
-  for (int k = 0; k < PILOT_ROUNDS && span > size && L > PILOT_COARSEN * size; k++) {
-    size = L < span ? L : span;
-    if (stencil_at(d, alpha, ctx, t, fk_diff_step(d, size), &pilot) != 0) return NAN;
-    L = scale_at_size(&pilot, size);
-  }
-  return fk_diff_step(d, L);
-}
-
-double fk_diff_auto_step(const fk_diff *d, fk_alpha_fn alpha, const void *ctx,
-                         double t) {
-  return fk_diff_auto_step_in(d, alpha, ctx, t, 0);
+  return fk_diff_at_in(d, alpha, ctx, t, h, -INFINITY, INFINITY, 0, out, NULL);
 }

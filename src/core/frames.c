@@ -14,15 +14,17 @@
 #include "frenetkit/quat.h"
 #include "frenetkit/sample_diff.h"
 #include "frenetkit/so3.h"
+#include "frenetkit/step.h"
 #include "frenetkit/vec3.h"
+#include "pilots.h"
 
-#define PILOTS 17
 /* Pilot steps further apart than this ratio mean the curve's scale varies
  * along the range, and one step would be far from optimal somewhere. */
 #define MAX_PILOT_RATIO 4.0
-/* k = round(h / dt) >= 4 means h / dt >= 3.5, so the rounded step k dt is
- * within 0.5 / 3.5 = 1/7 of the chosen one. */
-#define MIN_GRID_STRIDE 4
+/* The grid stride k is even (the check's half step is then a sample too):
+ * k = 2 round(h / (2 dt)) >= 8 means h / dt >= 7, so the rounded step k dt
+ * is within 1 / 7 of the chosen one. */
+#define MIN_GRID_STRIDE 8
 
 void fk_frames_free(fk_frames *f) {
   if (!f) return;
@@ -31,7 +33,7 @@ void fk_frames_free(fk_frames *f) {
   free(f->torsion_error); free(f->speed); free(f->arclength); free(f->speed_rate);
   free(f->tangent_error); free(f->frame_error);
   free(f->quaternion); free(f->rotation_vector); free(f->darboux);
-  free(f->degenerate);
+  free(f->degenerate); free(f->unverified);
   memset(f, 0, sizeof *f);
 }
 
@@ -56,7 +58,8 @@ static int frames_alloc(fk_frames *f, size_t n) {
   f->rotation_vector = malloc(n * sizeof *f->rotation_vector);
   f->darboux = malloc(n * sizeof *f->darboux);
   f->degenerate = malloc(n * sizeof *f->degenerate);
-  if (f->t && f->point && f->T && f->N && f->B && f->curvature && f->torsion &&
+  f->unverified = malloc(n * sizeof *f->unverified);
+  if (f->unverified && f->t && f->point && f->T && f->N && f->B && f->curvature && f->torsion &&
       f->curvature_error && f->torsion_error && f->speed && f->arclength && f->speed_rate &&
       f->tangent_error && f->frame_error &&
       f->quaternion && f->rotation_vector && f->darboux && f->degenerate)
@@ -85,31 +88,35 @@ static void integrate_arclength(fk_frames *f) {
   }
 }
 
-/* The step: one h from the pilots' median; per-sample steps if the pilots
- * disagree; a whole number k of sample spacings when that is close. */
+/* The step: the lower quartile of the first pilots' steps (pilots.h; a
+ * step smaller than needed costs only rounding, one too large somewhere is
+ * caught by the check and shrunk there, at a price); per-sample steps from
+ * refined pilots if they disagree by more than MAX_PILOT_RATIO (or none
+ * verified); a whole, even number k of sample spacings when that is close. */
 static fk_status choose_step(const fk_diff *d, fk_alpha_fn alpha, const void *ctx,
-                             double t0, double t1, size_t n, fk_frames *out,
+                             double t0, double t1, size_t n, fk_frames *out, fk_pilots *p,
                              double *bad_t) {
-  double pilot[PILOTS];
-  for (int j = 0; j < PILOTS; j++) {
-    double t = t0 + (t1 - t0) * j / (PILOTS - 1);
-    pilot[j] = fk_diff_auto_step_in(d, alpha, ctx, t, t1 - t0);
-    if (isnan(pilot[j])) {
-      if (bad_t) *bad_t = t;
-      return FK_ENONFINITE;
-    }
-  }
-  qsort(pilot, PILOTS, sizeof pilot[0], cmp_double);
-  out->step = pilot[PILOTS / 2];
-  out->step_mode = pilot[PILOTS - 1] > MAX_PILOT_RATIO * pilot[0]
-                       ? FK_STEP_PER_SAMPLE : FK_STEP_DIRECT;
-  out->grid_stride = 0;
+  fk_status st = fk_pilots_find(d, alpha, ctx, t0, t1, p, bad_t);
+  if (st != FK_OK) return st;
+  double ok[FK_PILOTS];
+  int nok = 0;
+  for (size_t j = 0; j < p->n; j++)
+    if (!isnan(p->h[j])) ok[nok++] = p->h[j];
   const double dt = (t1 - t0) / (double)(n - 1);
-  const double k = floor(out->step / dt + 0.5);
+  out->grid_stride = 0;
+  if (nok > 0) qsort(ok, (size_t)nok, sizeof ok[0], cmp_double);
+  if (nok == 0 || ok[nok - 1] > MAX_PILOT_RATIO * ok[0]) {
+    out->step_mode = FK_STEP_PER_SAMPLE;
+    st = fk_pilots_refine(d, alpha, ctx, t0, t1, dt, p, bad_t);
+    out->step = fk_pilots_step(p, 0.5 * (t0 + t1));
+    return st;
+  }
+  out->step = ok[nok / 4];
+  out->step_mode = FK_STEP_DIRECT;
+  const double k = 2 * floor(out->step / (2 * dt) + 0.5);
   /* Each chunk of the grid evaluates alpha 2 R k times past its ends:
    * allow that up to twice the number of samples. */
-  if (out->step_mode == FK_STEP_DIRECT && k >= MIN_GRID_STRIDE &&
-      k * fk_diff_half_width(d) <= (double)n) {
+  if (k >= MIN_GRID_STRIDE && k * fk_diff_half_width(d) <= (double)n) {
     out->step_mode = FK_STEP_GRID;
     out->grid_stride = (size_t)k;
     out->step = k * dt;
@@ -131,6 +138,7 @@ typedef struct sample_src {
 typedef struct chunk {
   const sample_src *src;
   const fk_diff *d;
+  const fk_pilots *pilots; /* per-sample mode's steps */
   fk_alpha_fn alpha;
   const void *ctx;
   double t0, t1;
@@ -139,7 +147,7 @@ typedef struct chunk {
   /* results */
   fk_status status;
   double bad_t;
-  size_t degenerate_count;
+  size_t degenerate_count, unverified_count;
   double so3_residual_max;
   int reports; /* the chunk the calling thread sweeps: it reports progress */
   /* tracks: per 64-sample block b, the probes' sum of squares in units of
@@ -153,6 +161,10 @@ static void store(chunk *c, long i, const fk_jet *jet, fk_quat *last_q,
   fk_frames *f = c->out;
   fk_frenet fr;
   fk_frenet_from_jet(jet, &fr);
+  if (!jet->verified) { /* no step passed the check: the bars say so */
+    fr.curvature_error = fr.torsion_error = fr.T_error = fr.N_error = INFINITY;
+    c->unverified_count++;
+  }
   const fk_vec3 zero = {0, 0, 0};
   f->t[i] = jet->t;
   f->point[i] = jet->d[0];
@@ -168,6 +180,7 @@ static void store(chunk *c, long i, const fk_jet *jet, fk_quat *last_q,
   f->tangent_error[i] = fr.T_error;
   f->frame_error[i] = fr.degenerate ? fr.T_error : fr.N_error;
   f->degenerate[i] = (unsigned char)fr.degenerate;
+  f->unverified[i] = (unsigned char)!jet->verified;
   if (fr.degenerate) {
     c->degenerate_count++;
     f->quaternion[i] = (fk_quat){0, 0, 0, 0};
@@ -192,135 +205,182 @@ static fk_status not_finite(chunk *c, double t) {
   return FK_ENONFINITE;
 }
 
+/* A jet that failed the check (diff.h) at the sweep's step: the step
+ * shrinks (fk_step_search from h / 2^(1/2), alpha evaluated where it is
+ * finite), and where no step verifies the jet stays unverified (store()
+ * gives it infinite bars). */
+static fk_status recover(chunk *c, fk_jet *jet) {
+  fk_jet better;
+  const double t = jet->t;
+  const int rc = fk_step_search(c->d, c->alpha, c->ctx, t, c->t0, c->t1, 0,
+                                jet->h * sqrt(0.5), &better, &c->bad_t);
+  if (rc < 0) return FK_ENONFINITE;
+  *jet = better;
+  jet->t = t;
+  return FK_OK;
+}
+
 /* Jets are finished in blocks of consecutive samples: the rounding noise
  * of the values is pooled over the block (fk_diff_pool_noise), which is
- * what makes the error bars both safe and tight (diff.h). 64 samples give the pooled level to ~10%; a short last
- * block is pooled with the one before it. */
+ * what makes the error bars both safe and tight (diff.h). 64 samples give
+ * the pooled level to ~10%; a short last block is pooled with the one
+ * before it. A jet made on its own (one-sided, or with its own step) is
+ * already bounded: `local`. */
 #define BLOCK 64
 typedef struct block {
   chunk *c;
   long i0; /* sample of jets[0] */
   int n;
   fk_jet jets[BLOCK];
+  unsigned char local[BLOCK];
   /* tracks only: each jet's noise gains and floor (sample_diff.h) */
   double gain[BLOCK][4];
   fk_vec3 floor[BLOCK];
-  fk_vec3 prev; /* the previous block's pooled noise */
+  fk_vec3 prev, prev_half; /* the previous block's pooled noise */
   int prev_n;
   fk_quat last_q;
   int have_last;
 } block;
 
-static void block_flush(block *b) {
+static fk_status block_flush(block *b) {
   const fk_vec3 own = fk_diff_pool_noise(b->jets, (size_t)b->n);
-  const fk_vec3 noise = b->n < BLOCK / 2 && b->prev_n
-                            ? fk_diff_pool_two(own, (size_t)b->n, b->prev, (size_t)b->prev_n)
-                            : own;
+  const fk_vec3 own_half = fk_diff_pool_noise_half(b->jets, (size_t)b->n);
+  const int join = b->n < BLOCK / 2 && b->prev_n;
+  const size_t n = (size_t)b->n, pn = (size_t)b->prev_n;
+  const fk_vec3 noise = join ? fk_diff_pool_two(own, n, b->prev, pn) : own;
+  const fk_vec3 noise_half = join ? fk_diff_pool_two(own_half, n, b->prev_half, pn) : own_half;
+  chunk *c = b->c;
   for (int j = 0; j < b->n; j++) {
-    if (b->c->src) {
-      fk_sample_jet sj = {.jet = b->jets[j], .floor = b->floor[j]};
+    fk_jet *jet = &b->jets[j];
+    if (c->src) {
+      fk_sample_jet sj = {.jet = *jet, .floor = b->floor[j]};
       memcpy(sj.gain, b->gain[j], sizeof sj.gain);
       fk_sample_bound(&sj, noise);
-      b->jets[j] = sj.jet;
-    } else {
-      fk_diff_bound(b->c->d, &b->jets[j], noise);
+      *jet = sj.jet;
+      jet->verified = 1; /* a track's bars are sample_diff.h's */
+    } else if (!b->local[j]) {
+      fk_diff_bound(c->d, jet, noise, noise_half);
+      if (!jet->verified && recover(c, jet) != FK_OK) return FK_ENONFINITE;
     }
-    store(b->c, b->i0 + j, &b->jets[j], &b->last_q, &b->have_last);
+    store(c, b->i0 + j, jet, &b->last_q, &b->have_last);
   }
   b->prev = own;
+  b->prev_half = own_half;
   b->prev_n = b->n;
   b->i0 += b->n;
   b->n = 0;
-  const chunk *c = b->c;
   if (c->reports && c->out->progress)
     c->out->progress((double)(b->i0 - c->i0) / (double)(c->i1 - c->i0), c->out->progress_ctx);
+  return FK_OK;
 }
 
-/* The slot for the next sample's jet, finishing the block when full. */
-static fk_jet *block_next(block *b) {
-  if (b->n == BLOCK) block_flush(b);
+/* The slot for the next sample's jet (local or not), finishing the block
+ * when full; NULL if finishing it failed. */
+static fk_jet *block_next(block *b, int local) {
+  if (b->n == BLOCK && block_flush(b) != FK_OK) return NULL;
+  b->local[b->n] = (unsigned char)local;
   return &b->jets[b->n++];
+}
+
+/* A sample whose central stencil is not all finite: alpha is undefined
+ * just past an end, and the stencil moves inside [t0, t1] (fk_diff_at_in),
+ * then is checked like any other. */
+static fk_status local_jet(chunk *c, double t, double h, fk_jet *jet) {
+  if (fk_diff_at_in(c->d, c->alpha, c->ctx, t, h, c->t0, c->t1, 0, jet, &c->bad_t) != 0)
+    return FK_ENONFINITE;
+  return jet->verified ? FK_OK : recover(c, jet);
 }
 
 /* Grid mode: alpha once per sample, kept in a ring of the 2 R k + 1 samples
  * that the current stencil spans (a few MB even at 10^7 samples), so the
- * stencils are samples and no evaluation is repeated. */
+ * stencils (and the check's midpoints, k being even) are samples and no
+ * evaluation is repeated. A sample past an end where alpha is not finite is
+ * marked missing, and the stencils that need it are made one-sided. */
 static fk_status sweep_grid(chunk *c) {
   const fk_diff *d = c->d;
-  const long R = fk_diff_half_width(d), k = (long)c->out->grid_stride;
+  const long R = fk_diff_half_width(d), k = (long)c->out->grid_stride, k2 = k / 2;
   const long n = (long)c->out->n, W = 2 * R * k + 1;
   const double h = c->out->step;
-  typedef struct node { fk_vec3 f; double t; } node;
+  typedef struct node { fk_vec3 f; double t; int missing; } node;
   node *ring = malloc((size_t)W * sizeof *ring);
   if (!ring) return FK_ENOMEM;
   fk_status st = FK_OK;
   /* Ring slot of sample s: (s - i0 + R k) mod W. */
-  for (long s = c->i0 - R * k; s < c->i0 + R * k && st == FK_OK; s++) {
+  for (long s = c->i0 - R * k; s < c->i0 + R * k + 1; s++) {
     node *x = &ring[s - c->i0 + R * k];
     x->t = fk_curve_sample_t(c->t0, c->t1, n, s);
     x->f = c->alpha(x->t, c->ctx);
-    if (!finite3(x->f)) st = not_finite(c, x->t);
-  }
-  long pos[2 * FK_DIFF_MAX_HALF_WIDTH + 1]; /* slot of node j, j = -R..R */
-  for (long j = 0; j <= 2 * R; j++) pos[j] = j * k;
-  long newest = W - 1;
-  block b = {.c = c, .i0 = c->i0};
-  for (long i = c->i0; i < c->i1 && st == FK_OK; i++) {
-    node *x = &ring[newest];
-    x->t = fk_curve_sample_t(c->t0, c->t1, n, i + R * k);
-    x->f = c->alpha(x->t, c->ctx);
-    if (!finite3(x->f)) {
+    x->missing = !finite3(x->f);
+    if (x->missing && s >= 0 && s < n) {
       st = not_finite(c, x->t);
       break;
     }
-    newest = newest + 1 == W ? 0 : newest + 1;
-    fk_vec3 f[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
-    double e[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
-    const double t = ring[pos[R]].t;
-    for (long j = 0; j <= 2 * R; j++) {
-      f[j] = ring[pos[j]].f;
-      /* the sample's offset from the ideal node t + (j - R) h */
-      e[j] = (ring[pos[j]].t - t) - (double)(j - R) * h;
-      pos[j] = pos[j] + 1 == W ? 0 : pos[j] + 1;
-    }
-    fk_diff_apply(d, f + R, 1, e, t, h, block_next(&b));
   }
-  if (st == FK_OK) block_flush(&b);
+  block b = {.c = c, .i0 = c->i0};
+  for (long i = c->i0; i < c->i1 && st == FK_OK; i++) {
+    const long centre = (i - c->i0 + R * k) % W; /* slot of sample i */
+    if (i > c->i0) { /* sample i + R k replaces i - 1 - R k */
+      node *x = &ring[(i - c->i0 + 2 * R * k) % W];
+      x->t = fk_curve_sample_t(c->t0, c->t1, n, i + R * k);
+      x->f = c->alpha(x->t, c->ctx);
+      x->missing = !finite3(x->f);
+      if (x->missing && i + R * k < n) {
+        st = not_finite(c, x->t);
+        break;
+      }
+    }
+    fk_vec3 fbuf[FK_DIFF_MAX_FINE];
+    double ebuf[FK_DIFF_MAX_FINE];
+    fk_vec3 *f = fbuf + 2 * R;
+    double *e = ebuf + 2 * R;
+    const double t = ring[centre].t;
+    int missing = 0;
+    for (long q = -2 * R; q <= 2 * R; q++) {
+      if (q % 2 && (q > R || q < -R)) continue;
+      long slot = centre + q * k2;
+      slot = slot < 0 ? slot + W : (slot >= W ? slot - W : slot);
+      f[q] = ring[slot].f;
+      missing |= ring[slot].missing;
+      /* the sample's offset from the ideal node t + q h / 2 */
+      e[q] = (ring[slot].t - t) - (double)q * 0.5 * h;
+    }
+    fk_jet *jet = block_next(&b, missing);
+    if (!jet) st = FK_ENONFINITE;
+    else if (missing) st = local_jet(c, t, h, jet);
+    else fk_diff_apply(d, f, e, t, h, jet);
+  }
+  if (st == FK_OK) st = block_flush(&b);
   free(ring);
   return st;
 }
 
 /* Direct and per-sample modes: alpha evaluated on each stencil. Where the
  * step changes from sample to sample, so may the size of the values, and
- * the noise is pooled at each sample over shifted stencils (fk_diff_at);
+ * the noise is pooled at each sample over shifted stencils (fk_diff_at_in);
  * likewise when there are too few samples to pool. */
 static fk_status sweep_direct(chunk *c) {
   const long n = (long)c->out->n, R = fk_diff_half_width(c->d);
-  const int local = c->out->step_mode == FK_STEP_PER_SAMPLE || n < BLOCK;
+  const int per_sample = c->out->step_mode == FK_STEP_PER_SAMPLE;
+  const int local = per_sample || n < BLOCK;
   block b = {.c = c, .i0 = c->i0};
   for (long i = c->i0; i < c->i1; i++) {
-    double t = fk_curve_sample_t(c->t0, c->t1, n, i);
-    double h = c->out->step_mode == FK_STEP_PER_SAMPLE
-                   ? fk_diff_auto_step_in(c->d, c->alpha, c->ctx, t, c->t1 - c->t0) : c->out->step;
-    if (isnan(h)) return not_finite(c, t);
-    if (local) {
-      fk_jet jet;
-      if (fk_diff_at(c->d, c->alpha, c->ctx, t, h, &jet) != 0) return not_finite(c, t);
-      store(c, i, &jet, &b.last_q, &b.have_last);
-      continue;
+    const double t = fk_curve_sample_t(c->t0, c->t1, n, i);
+    const double h = per_sample ? fk_pilots_step(c->pilots, t) : c->out->step;
+    fk_vec3 fbuf[FK_DIFF_MAX_FINE];
+    double ebuf[FK_DIFF_MAX_FINE];
+    const int rc = local ? 1 : fk_diff_eval(c->d, c->alpha, c->ctx, t, h, c->t0, c->t1,
+                                             fbuf + 2 * R, ebuf + 2 * R, &c->bad_t);
+    if (rc < 0) return FK_ENONFINITE;
+    fk_jet *jet = block_next(&b, rc > 0);
+    if (!jet) return FK_ENONFINITE;
+    if (rc > 0) {
+      fk_status st = local_jet(c, t, h, jet);
+      if (st != FK_OK) return st;
+    } else {
+      fk_diff_apply(c->d, fbuf + 2 * R, ebuf + 2 * R, t, h, jet);
     }
-    fk_vec3 f[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
-    double e[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
-    for (long j = -R; j <= R; j++) {
-      const double node = t + (double)j * h;
-      e[j + R] = (node - t) - (double)j * h;
-      f[j + R] = c->alpha(node, c->ctx);
-      if (!finite3(f[j + R])) return not_finite(c, node);
-    }
-    fk_diff_apply(c->d, f + R, 1, e, t, h, block_next(&b));
   }
-  block_flush(&b);
-  return FK_OK;
+  return block_flush(&b);
 }
 
 /* Adds a probe to a running scaled sum of squares (no overflow: the sum
@@ -346,7 +406,7 @@ static fk_status sweep_samples(chunk *c) {
   if (!work) return FK_ENOMEM;
   block b = {.c = c, .i0 = c->i0};
   for (long i = c->i0; i < c->i1; i++) {
-    if (b.n == BLOCK) block_flush(&b);
+    if (b.n == BLOCK) block_flush(&b); /* a track's flush cannot fail */
     const int j = b.n++;
     fk_sample_jet sj;
     if (fk_sample_jet_at(s->t, s->p, c->out->n, (size_t)i, s->order, s->k, work, &sj) != 0) {
@@ -441,6 +501,7 @@ static fk_status sweep_all(const chunk *proto, double *bad_t) {
       return chunks[c].status;
     }
     out->degenerate_count += chunks[c].degenerate_count;
+    out->unverified_count += chunks[c].unverified_count;
     if (chunks[c].so3_residual_max > out->so3_residual_max)
       out->so3_residual_max = chunks[c].so3_residual_max;
   }
@@ -459,11 +520,14 @@ fk_status fk_frames_compute_into(fk_alpha_fn alpha, const void *ctx, double t0,
   fk_diff d;
   if (!valid_request(t0, t1, out->n, order, &d)) return FK_EINVAL;
   out->order = order;
-  out->degenerate_count = 0;
+  out->degenerate_count = out->unverified_count = 0;
   out->so3_residual_max = 0.0;
-  fk_status st = choose_step(&d, alpha, ctx, t0, t1, out->n, out, bad_t);
-  const chunk proto = {.d = &d, .alpha = alpha, .ctx = ctx, .t0 = t0, .t1 = t1, .out = out};
+  fk_pilots p = {0};
+  fk_status st = choose_step(&d, alpha, ctx, t0, t1, out->n, out, &p, bad_t);
+  const chunk proto = {.d = &d, .pilots = &p, .alpha = alpha, .ctx = ctx, .t0 = t0, .t1 = t1,
+                       .out = out};
   if (st == FK_OK) st = sweep_all(&proto, bad_t);
+  fk_pilots_free(&p);
   if (st != FK_OK) return st;
   integrate_arclength(out);
   return out->degenerate_count == out->n ? FK_EDEGENERATE : FK_OK;
@@ -543,7 +607,7 @@ fk_status fk_frames_from_samples_into(const double *t, const fk_vec3 *p,
   out->order = o->order;
   out->step_mode = FK_STEP_WINDOW;
   out->grid_stride = (size_t)info->half_window;
-  out->degenerate_count = 0;
+  out->degenerate_count = out->unverified_count = 0;
   out->so3_residual_max = 0.0;
   const size_t nblocks = (n + BLOCK - 1) / BLOCK;
   double *sums = calloc(6 * nblocks, sizeof *sums);

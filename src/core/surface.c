@@ -11,6 +11,7 @@
 #include "frenetkit/quat.h"
 #include "frenetkit/rotation_curve.h"
 #include "frenetkit/so3.h"
+#include "frenetkit/step.h"
 #include "frenetkit/vec3.h"
 
 static int range_ok(double a, double b) { return isfinite(a) && isfinite(b) && a < b; }
@@ -76,8 +77,9 @@ static void finish(fk_surface *s, size_t k, fk_vec3 xu, double eu, fk_vec3 xv,
 static int deriv1(const fk_diff *d, fk_alpha_fn f, const void *ctx, double t,
                   fk_vec3 *df, fk_vec3 *err) {
   fk_jet jet;
-  double h = fk_diff_auto_step(d, f, ctx, t);
-  if (!isfinite(h) || fk_diff_at(d, f, ctx, t, h, &jet) != 0) return -1;
+  const int rc = fk_step_jet(d, f, ctx, t, fabs(t) > 1 ? fabs(t) : 1, &jet);
+  if (rc < 0) return -1;
+  if (rc > 0) jet.err[1] = (fk_vec3){INFINITY, INFINITY, INFINITY}; /* unverified */
   *df = jet.d[1];
   *err = jet.err[1];
   return 0;

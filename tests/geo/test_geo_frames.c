@@ -8,16 +8,10 @@
  *   frame at each sample has the rhumb line's azimuth and no vertical part.
  * Both in ECEF and in the start point's ENU coordinates.
  *
- * Tolerances. fk_frames keeps curvature_error but not frenet.h's norm bounds
- * on T and N. They are recomputed here from the jets: at each checked sample
- * the jet at the same t and the same step as fk_frames used (f.step),
- * fk_diff_at, then fk_frenet_from_jet, gives T_error = 2 |e1| / v and
- * N_error = 2 |ec| / |c| + T_error (frenet.h), first-order bounds on |dT|
- * and |dN|; an angle between unit vectors is <= the norm of their
- * difference, so these bound the angles. The jet's noise is pooled over 16
- * shifted stencils instead of fk_frames' 64 neighbours: both estimate the
- * same sigma, and the frame of the jet must agree with the frame of
- * fk_frames within the sum of their bars (checked). Added to each bar:
+ * Tolerances. fk_frames keeps frenet.h's norm bounds on T and N at every
+ * sample (tangent_error, frame_error), first-order bounds on |dT| and |dN|;
+ * an angle between unit vectors is <= the norm of their difference, so
+ * these bound the angles. Added to each bar:
  * 1e-14 for the reference direction, the ellipsoid normal or local axes at
  * the sample point from GeographicLib (unit vectors to ~5 eps = 1e-15 each,
  * and the point's own rounding of ~1e-9 m moves them by 1e-9 / 6.4e6 =
@@ -58,19 +52,14 @@ static double wrap180(double x) {
 
 static const double rad2deg = 180 / FK_PI;
 
-/* The frenet.h bars at sample i of f, from a jet at f->t[i] with the step
- * fk_frames used there: f->step, or in FK_STEP_PER_SAMPLE mode the one
- * fk_diff_auto_step gives at that t (frames.c calls the same function; the
- * mode is chosen for these paths because the pilot at s = 0 clamps the
- * scale to 1e3 m, frames.h / diff.h). */
-static int bars_at(fk_geo_path *p, const fk_frames *f, size_t i, fk_frenet *fr) {
-  fk_diff d;
-  fk_jet jet;
-  if (fk_diff_init(&d, f->order) != 0) return -1;
-  double h = f->step_mode == FK_STEP_PER_SAMPLE
-                 ? fk_diff_auto_step(&d, fk_geo_path_alpha, p, f->t[i]) : f->step;
-  if (fk_diff_at(&d, fk_geo_path_alpha, p, f->t[i], h, &jet) != 0) return -1;
-  return fk_frenet_from_jet(&jet, fr) == 0 ? 0 : -1;
+/* The frenet.h bars at sample i of f, as fk_frames keeps them. */
+static int bars_at(const fk_frames *f, size_t i, fk_frenet *fr) {
+  fr->T = f->T[i];
+  fr->N = f->N[i];
+  fr->T_error = f->tangent_error[i];
+  fr->N_error = f->frame_error[i];
+  fr->degenerate = f->degenerate[i];
+  return isfinite(fr->T_error) && isfinite(fr->N_error) ? 0 : -1;
 }
 
 /* Run fk_frames_compute on p over [0, length]; 0 on success. */
@@ -101,15 +90,11 @@ static void geodesic_normal(const char *name, double lat1, double lon1,
   for (size_t i = 0; i < f.n; i += 5) {
     fk_frenet fr;
     fk_mat3 R;
-    if (bars_at(p, &f, i, &fr) != 0 || fr.degenerate) {
+    if (bars_at(&f, i, &fr) != 0 || fr.degenerate) {
       CHECK(!"jet at a geodesic sample");
       continue;
     }
     CHECK(fk_geo_path_local_axes(p, f.point[i], &R) == FK_OK);
-    /* the frames' N and the jet's agree within their bars (each <= N_error
-     * of the truth; the frames' own bar is of the same size) */
-    double agree = fk_vec3_dist(f.N[i], fr.N);
-    CHECK(agree <= 2 * fr.N_error + DIR_TOL);
     double ang = angle(f.N[i], fk_vec3_neg(col(R, 2)));
     double bar = fr.N_error + DIR_TOL;
     if (!(ang <= bar)) {
@@ -161,11 +146,10 @@ static void rhumb_heading(const char *name, double lat1, double lon1,
   for (size_t i = 0; i < f.n; i += 5) {
     fk_frenet fr;
     fk_mat3 R;
-    if (bars_at(p, &f, i, &fr) != 0) {
+    if (bars_at(&f, i, &fr) != 0) {
       CHECK(!"jet at a rhumb sample");
       continue;
     }
-    CHECK(fk_vec3_dist(f.T[i], fr.T) <= 2 * fr.T_error + DIR_TOL);
     CHECK(fk_geo_path_local_axes(p, f.point[i], &R) == FK_OK);
     fk_vec3 t = {fk_vec3_dot(f.T[i], col(R, 0)), fk_vec3_dot(f.T[i], col(R, 1)),
                  fk_vec3_dot(f.T[i], col(R, 2))};

@@ -2,8 +2,14 @@
  * Helix (cos t, sin t, t/2): alpha' = (-sin, cos, 1/2), alpha'' = (-cos,
  * -sin, 0), alpha''' = (sin, -cos, 0). The bounds must cover the true error
  * in every component (honest) and stay within USEFUL of the worst true
- * error (useful: the worst-case rounding term makes third derivatives'
- * bounds 10-100x the actual error at the optimal step). */
+ * error (useful). USEFUL from diff.h's bound: the truncation part is
+ * 2 |D_p - D_q| ~ 2 |T_p|; the rounding part is K sigma (||w_p|| + 2
+ * ||w_p - w_q||) <= 6 * 3 ||w_p|| sigma, 18 times the rms rounding of D_p,
+ * while the worst of 500 normal errors is ~3 rms: so the largest bar is at
+ * most ~6 times the largest error where rounding dominates, 2 (plus the
+ * next order) where truncation does. 100 leaves a factor 16 for the
+ * arithmetic's own term (ARITH, a worst case) and for components whose
+ * true error happens to be small at every sample. */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -13,8 +19,9 @@
 #include "frenetkit/diff.h"
 #include "frenetkit/frames.h"
 #include "frenetkit/frenet.h"
+#include "frenetkit/step.h"
 
-#define USEFUL 1e3
+#define USEFUL 100.0
 
 static fk_vec3 exact(int m, double t) {
   switch (m) {
@@ -47,9 +54,8 @@ static void test_bounds_cover_helix(void) {
     double worst[4] = {0}, bound[4] = {0};
     for (int i = 0; i < 500; i++) {
       double t = -6.0 + 12.0 * i / 499;
-      double h = fk_diff_auto_step(&d, helix, NULL, t);
       fk_jet j;
-      CHECK(fk_diff_at(&d, helix, NULL, t, h, &j) == 0);
+      CHECK(fk_step_jet(&d, helix, NULL, t, 2 * FK_PI, &j) == 0);
       for (int m = 1; m <= 3; m++) {
         fk_vec3 w = exact(m, t);
         check_component(j.d[m].x, w.x, j.err[m].x, &worst[m], &bound[m]);
@@ -100,7 +106,7 @@ static void test_fine_grid_is_bad_and_bars_say_so(void) {
   fk_frenet_from_jet(&j, &f);
   CHECK(fabs(f.torsion - tau) > 1e-3);
   CHECK(fabs(f.torsion - tau) <= f.torsion_error);
-  CHECK(fk_diff_at(&d, helix, NULL, t, fk_diff_auto_step(&d, helix, NULL, t), &j) == 0);
+  CHECK(fk_step_jet(&d, helix, NULL, t, 2 * FK_PI, &j) == 0);
   fk_frenet_from_jet(&j, &f);
   CHECK(fabs(f.torsion - tau) < 1e-11);
 }
@@ -125,15 +131,8 @@ static void test_step_independent_of_sampling(void) {
   fk_frames_free(&b);
 }
 
-/* Scale estimate at the edges: a line's (alpha'' = 0) is clamped high, a
- * stationary point's (alpha' = 0) low; bad orders are refused. */
+/* Bad orders are refused. */
 static void test_edges(void) {
-  fk_jet j = {.d = {{0, 0, 0}, {1, 2, 3}, {0, 0, 0}, {0, 0, 0}}};
-  CHECK(fk_diff_scale(&j, 0.0) == 1e3);
-  CHECK(fk_diff_scale(&j, -1e4) == 1e7);
-  j.d[1] = (fk_vec3){0, 0, 0};
-  j.d[2] = (fk_vec3){2, 0, 0};
-  CHECK(fk_diff_scale(&j, 0.0) == 1e-3);
   fk_diff d;
   CHECK(fk_diff_init(&d, 3) == -1 && fk_diff_init(&d, 10) == -1 && fk_diff_init(&d, 0) == -1);
 }

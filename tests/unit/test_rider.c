@@ -174,21 +174,6 @@ static fk_vec3 hill_curve(double t, const void *ctx) {
 
 static const fk_vec3 ZUP = {0, 0, 1};
 
-/* frenet.h's bound on the error of T at t, from a jet at the frames' step:
- * the part of the error of f_perp that rider.h's bar leaves out (T enters
- * z - T_z T twice: 2 T_error). */
-static double t_error_at(fk_alpha_fn alpha, const void *ctx, double t,
-                         const fk_frames *f) {
-  fk_diff d;
-  fk_jet jet;
-  fk_frenet fr;
-  if (fk_diff_init(&d, f->order) != 0 ||
-      fk_diff_at(&d, alpha, ctx, t, f->step, &jet) != 0)
-    return INFINITY;
-  fk_frenet_from_jet(&jet, &fr);
-  return fr.T_error;
-}
-
 /* ---- the tests ------------------------------------------------------- */
 
 /* Constant speed round a vertical loop: g_vertical = k2 + cos th. */
@@ -564,7 +549,7 @@ static void test_hill(void) {
       /* the rider's bar, the T error it leaves out (slow near the stall,
        * where v^2 kappa is small, that is the larger part), rounding */
       worst_add(&wv, i, r.out.g_vertical[i], gv,
-                r.out.g_vertical_error[i] + 2 * t_error_at(hill_curve, &c, r.f.t[i], &r.f) +
+                r.out.g_vertical_error[i] + 2 * r.f.tangent_error[i] +
                     8 * EPS * (1 + v2 * fabs(z2) / G));
       upz = fmin(upz, r.out.up[i].z);
     }

@@ -8,6 +8,7 @@
 #include "frenetkit/frenet.h"
 #include "frenetkit/mat3.h"
 #include "frenetkit/quat.h"
+#include "frenetkit/step.h"
 #include "frenetkit/vec3.h"
 #include "verify.h"
 
@@ -86,10 +87,10 @@ void fk_vnote(fk_vresult *r, const char *fmt, ...) {
 int fk_vframe_at(fk_alpha_fn alpha, const void *ctx, double t, fk_frenet *fr) {
   fk_diff d;
   fk_jet jet;
-  double h;
   if (fk_diff_init(&d, 8) != 0) return -1;
-  h = fk_diff_auto_step(&d, alpha, ctx, t);
-  if (isnan(h) || fk_diff_at(&d, alpha, ctx, t, h, &jet) != 0) return -1;
+  /* the verified step (step.h) of a curve whose scale near t is at most
+   * max(1, |t|) */
+  if (fk_step_jet(&d, alpha, ctx, t, fabs(t) > 1 ? fabs(t) : 1, &jet) != 0) return -1;
   return fk_frenet_from_jet(&jet, fr) ? -1 : 0;
 }
 

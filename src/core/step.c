@@ -1,0 +1,104 @@
+#include "frenetkit/step.h"
+
+#include <float.h>
+#include <math.h>
+
+#include "frenetkit/frenet.h"
+#include "frenetkit/vec3.h"
+
+/* The search stops past the best at a verified step whose bars are
+ * rounding alone, the truncation part below 1/ROUNDING_ONLY of the
+ * rounding part at every m: from there on a smaller step can remove only
+ * 1/100 of the bar. (A polynomial's truncation is 0 at every step, but its
+ * rounding falls with the step where the values shrink: so only past the
+ * best.) */
+#define ROUNDING_ONLY 100.0
+/* ... or, where the rounding cannot be told apart, 2^12 below the best:
+ * at order 2 the truncation part falls by 2^24 over that. */
+#define FAR_BELOW 0x1p-12
+/* Nodes t + i h / 2 are resolved while h is above 2^11 ulps of t: below, the
+ * rounding of the nodes is more than 1/1000 of their spacing. */
+#define MIN_STEP_ULPS 2048.0
+/* From h_max down to the smallest resolvable step of a double: 2 * 1100. */
+#define MAX_STEPS 2200
+
+/* Two consecutive steps' jets describe the same curve: their derivatives
+ * agree within the sum of their bars (both bars honest), and the smaller
+ * step's bar is at most BAR_GROWTH times the larger's (from h to h/2^(1/2)
+ * an honest bar's truncation part falls, its rounding part grows by at
+ * most 2^(3/2) = 2.8 for m = 3): a step far too large whose values happen
+ * to look smooth (a sinusoid sampled near a multiple of its period) passes
+ * its own check, but not this one. */
+#define BAR_GROWTH 4.0
+
+static int consistent(const fk_jet *a, const fk_jet *b) {
+  for (int m = 1; m <= 3; m++) {
+    const fk_vec3 d = fk_vec3_sub(a->d[m], b->d[m]), s = fk_vec3_add(a->err[m], b->err[m]);
+    if (!(fabs(d.x) <= s.x && fabs(d.y) <= s.y && fabs(d.z) <= s.z)) return 0;
+    if (!(fk_vec3_norm(b->err[m]) <= BAR_GROWTH * fk_vec3_norm(a->err[m]))) return 0;
+  }
+  return 1;
+}
+
+static int rounding_only(const fk_jet *j) {
+  for (int m = 1; m <= 3; m++) {
+    const double tr = fk_vec3_norm(j->trunc[m]);
+    if (!(ROUNDING_ONLY * tr <= fk_vec3_norm(fk_vec3_sub(j->err[m], j->trunc[m])))) return 0;
+  }
+  return 1;
+}
+
+double fk_step_merit(const fk_jet *jet) {
+  if (!jet->verified) return INFINITY;
+  fk_frenet fr;
+  if (fk_frenet_from_jet(jet, &fr) == 0) {
+    const double k = fr.curvature, tau = fabs(fr.torsion);
+    const double mk = fr.curvature_error / k, mt = fr.torsion_error / (tau > k ? tau : k);
+    return mk > mt ? mk : mt;
+  }
+  /* no frame at this step: worse than any step with one (whose merit is
+   * below 1, kappa being above its bar), ranked by the tangent */
+  const double v = fk_vec3_norm(jet->d[1]);
+  return v > 0 ? 1.0 + fk_vec3_norm(jet->err[1]) / v : 3.0;
+}
+
+int fk_step_search(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, double t,
+                   double lo, double hi, int inside, double h_max, fk_jet *out,
+                   double *bad_t) {
+  const double h_min = MIN_STEP_ULPS * nextafter(fabs(t), INFINITY) * DBL_EPSILON;
+  fk_jet prev, best;
+  double prev_merit = INFINITY, best_merit = INFINITY;
+  int have_prev = 0, k_best = -1;
+  for (int k = 0; k < MAX_STEPS; k++) {
+    const double h = h_max * pow(2.0, -0.5 * k);
+    if (k > 0 && !(h >= h_min)) break;
+    fk_jet jet;
+    if (fk_diff_at_in(d, alpha, ctx, t, h, lo, hi, inside, &jet, bad_t) != 0) return -1;
+    const double merit = fk_step_merit(&jet);
+    /* the larger step of a verified pair is a candidate */
+    if (have_prev && prev.verified && jet.verified && prev_merit < best_merit &&
+        consistent(&prev, &jet)) {
+      best = prev;
+      best_merit = prev_merit;
+      k_best = k - 1;
+    }
+    prev = jet;
+    prev_merit = merit;
+    have_prev = 1;
+    if (k_best >= 0 && ((jet.verified && rounding_only(&jet) && merit > best_merit) ||
+                        h < best.h * FAR_BELOW))
+      break;
+  }
+  if (k_best >= 0) {
+    *out = best;
+    return 0;
+  }
+  *out = prev;
+  return 1;
+}
+
+int fk_step_jet(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, double t,
+                double size, fk_jet *out) {
+  return fk_step_search(d, alpha, ctx, t, -INFINITY, INFINITY, 0,
+                        size / fk_diff_half_width(d), out, NULL);
+}
