@@ -11,10 +11,11 @@
  * The step is not assumed from a length scale: it is searched. The steps
  * h_k = h_max 2^(-k/2), k = 0, 1, ..., are tried in turn, each jet bounded
  * and checked (diff.h: the half-step Richardson check); among the steps
- * that are verified together with the next smaller one (two independent
- * passes, so a chance agreement of r and e at a step far outside the
- * asymptotic range does not choose it), the one with the smallest merit is
- * taken. The search stops 6 steps (a factor 8) past the best, or once the
+ * that are verified together with the next verified one, at most two
+ * search steps smaller, and agree with it within their bars (two
+ * independent passes, so a step far outside the asymptotic range whose
+ * values happen to look smooth does not choose it), the one with the
+ * smallest merit is taken. The search stops 6 steps (a factor 8) past the best, or once the
  * merit has grown 100 times over it (rounding dominates from there on), or
  * where the stencil's nodes would no longer be resolved (h below 2^11 ulps
  * of t).

@@ -21,6 +21,11 @@
 /* Pilot steps further apart than this ratio mean the curve's scale varies
  * along the range, and one step would be far from optimal somewhere. */
 #define MAX_PILOT_RATIO 4.0
+/* Per-sample mode searches each sample's step from this many times the
+ * pilots' interpolated one: interpolation between pilots within a factor
+ * 2 of each other (pilots.c) is off by at most 2^(1/2) in the middle, and
+ * a search ends a few steps past its best. */
+#define PER_SAMPLE_START 4.0
 /* The grid stride k is even (the check's half step is then a sample too):
  * k = 2 round(h / (2 dt)) >= 8 means h / dt >= 7, so the rounded step k dt
  * is within 1 / 7 of the chosen one. */
@@ -373,7 +378,12 @@ static fk_status sweep_direct(chunk *c) {
     if (rc < 0) return FK_ENONFINITE;
     fk_jet *jet = block_next(&b, rc > 0);
     if (!jet) return FK_ENONFINITE;
-    if (rc > 0) {
+    if (per_sample) { /* a search of its own, from a little above the pilots' step */
+      if (fk_step_search(c->d, c->alpha, c->ctx, t, c->t0, c->t1, 0,
+                         fmin(PER_SAMPLE_START * h, c->pilots->h_max), jet, &c->bad_t) < 0)
+        return FK_ENONFINITE;
+      jet->t = t;
+    } else if (rc > 0) {
       fk_status st = local_jet(c, t, h, jet);
       if (st != FK_OK) return st;
     } else {

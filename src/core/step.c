@@ -22,14 +22,17 @@
 /* From h_max down to the smallest resolvable step of a double: 2 * 1100. */
 #define MAX_STEPS 2200
 
-/* Two consecutive steps' jets describe the same curve: their derivatives
- * agree within the sum of their bars (both bars honest), and the smaller
- * step's bar is at most BAR_GROWTH times the larger's (from h to h/2^(1/2)
- * an honest bar's truncation part falls, its rounding part grows by at
- * most 2^(3/2) = 2.8 for m = 3): a step far too large whose values happen
- * to look smooth (a sinusoid sampled near a multiple of its period) passes
- * its own check, but not this one. */
-#define BAR_GROWTH 4.0
+/* Two consecutive verified steps' jets describe the same curve: their
+ * derivatives agree within the sum of their bars (both bars honest), and
+ * the smaller step's bar is at most BAR_GROWTH times the larger's. From h
+ * to h / 2^(1/2) an honest bar's truncation part falls and its rounding
+ * part grows by 2^(m/2) <= 2.8, times the spread of two noise estimates
+ * pooled from 16 probes each, whose values are few ulps, so coarse: a
+ * factor 3 either way is seen (tests/unit/test_step.c). A step far too
+ * large whose values happen to look smooth (a sinusoid sampled near a
+ * multiple of its period) has bars many orders below those of the next
+ * step, whose values do not: it passes its own check, not this one. */
+#define BAR_GROWTH 16.0
 
 static int consistent(const fk_jet *a, const fk_jet *b) {
   for (int m = 1; m <= 3; m++) {
@@ -66,25 +69,30 @@ int fk_step_search(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, double 
                    double lo, double hi, int inside, double h_max, fk_jet *out,
                    double *bad_t) {
   const double h_min = MIN_STEP_ULPS * nextafter(fabs(t), INFINITY) * DBL_EPSILON;
-  fk_jet prev, best;
-  double prev_merit = INFINITY, best_merit = INFINITY;
-  int have_prev = 0, k_best = -1;
+  fk_jet prev, last, best; /* the previous jet, the last verified one */
+  double last_merit = INFINITY, best_merit = INFINITY;
+  int k_last = -1, k_best = -1;
   for (int k = 0; k < MAX_STEPS; k++) {
     const double h = h_max * pow(2.0, -0.5 * k);
     if (k > 0 && !(h >= h_min)) break;
     fk_jet jet;
     if (fk_diff_at_in(d, alpha, ctx, t, h, lo, hi, inside, &jet, bad_t) != 0) return -1;
     const double merit = fk_step_merit(&jet);
-    /* the larger step of a verified pair is a candidate */
-    if (have_prev && prev.verified && jet.verified && prev_merit < best_merit &&
-        consistent(&prev, &jet)) {
-      best = prev;
-      best_merit = prev_merit;
-      k_best = k - 1;
+    if (jet.verified) {
+      /* the larger step of a verified pair is a candidate (the pair may
+       * skip one step: rounding that the probe cannot see, as of a linear
+       * component at nodes whose spacing has few bits, fails every other
+       * step's check) */
+      if (k_last >= 0 && k - k_last <= 2 && last_merit < best_merit && consistent(&last, &jet)) {
+        best = last;
+        best_merit = last_merit;
+        k_best = k_last;
+      }
+      last = jet;
+      last_merit = merit;
+      k_last = k;
     }
     prev = jet;
-    prev_merit = merit;
-    have_prev = 1;
     if (k_best >= 0 && ((jet.verified && rounding_only(&jet) && merit > best_merit) ||
                         h < best.h * FAR_BELOW))
       break;
