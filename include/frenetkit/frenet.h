@@ -10,14 +10,18 @@
  * before N is formed, so |F^T F - I| and |det F - 1| stay within a few eps.
  *
  * Error bars. The jet's componentwise bounds e1, e2, e3 on alpha',
- * alpha'', alpha''' are carried through to first order, every term taken
- * with its absolute value, componentwise (|x| is the vector of absolute
- * values, c = alpha' x alpha''):
+ * alpha'', alpha''' are carried through to first order, each error against
+ * the exact vector it multiplies, with absolute values taken last
+ * (|x| is the vector of absolute values, c = alpha' x alpha'', c^ = c/|c|):
  *   ec       <= e1 x |alpha''| + |alpha'| x e2, per component of c
- *   dv       <= |alpha'| . e1 / v,   d|c| <= |c| . ec / |c|
+ *   dv       <= |alpha'| . e1 / v
+ *   d|c|     <= e1 . |alpha'' x c^| + e2 . |c^ x alpha'|
  *   dkappa   <= d|c| / v^3 + 3 kappa dv / v
- *   d(det)   <= |c| . e3 + |alpha'''| . ec
+ *   d(det)   <= e1 . |alpha'' x alpha'''| + e2 . |alpha''' x alpha'| + e3 . |c|
  *   dtau     <= d(det) / |c|^2 + 2 |tau| d|c| / |c|
+ * (the triple product's three terms: what cancels inside a cross product is
+ * not charged, which keeps the torsion's bar near the error when the
+ * components differ in size by orders, tests/unit/test_frames_property.c)
  * so they bound the true error as long as the jet's bounds do (the
  * second-order terms are smaller by another factor e / |alpha^(m)|). The
  * frame vectors get norm bounds: |dT| <= 2 |e1| / v, |dB| <= 2 |ec| / |c|,

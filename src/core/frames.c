@@ -22,9 +22,10 @@
  * along the range, and one step would be far from optimal somewhere. */
 #define MAX_PILOT_RATIO 4.0
 /* Per-sample mode searches each sample's step from this many times the
- * pilots' interpolated one: interpolation between pilots within a factor
- * 2 of each other (pilots.c) is off by at most 2^(1/2) in the middle, and
- * a search ends a few steps past its best. */
+ * larger of its neighbouring pilots' steps: between pilots within a factor
+ * 2 of each other (pilots.c) the best step is within that, and where the
+ * pilots could not be refined (a special point: the cubic's t = 0 has a
+ * best step 1e6 times its neighbours') the larger is the safe start. */
 #define PER_SAMPLE_START 4.0
 /* The grid stride k is even (the check's half step is then a sample too):
  * k = 2 round(h / (2 dt)) >= 8 means h / dt >= 7, so the rounded step k dt
@@ -370,7 +371,7 @@ static fk_status sweep_direct(chunk *c) {
   block b = {.c = c, .i0 = c->i0};
   for (long i = c->i0; i < c->i1; i++) {
     const double t = fk_curve_sample_t(c->t0, c->t1, n, i);
-    const double h = per_sample ? fk_pilots_step(c->pilots, t) : c->out->step;
+    const double h = c->out->step;
     fk_vec3 fbuf[FK_DIFF_MAX_FINE];
     double ebuf[FK_DIFF_MAX_FINE];
     const int rc = local ? 1 : fk_diff_eval(c->d, c->alpha, c->ctx, t, h, c->t0, c->t1,
@@ -378,9 +379,10 @@ static fk_status sweep_direct(chunk *c) {
     if (rc < 0) return FK_ENONFINITE;
     fk_jet *jet = block_next(&b, rc > 0);
     if (!jet) return FK_ENONFINITE;
-    if (per_sample) { /* a search of its own, from a little above the pilots' step */
+    if (per_sample) { /* a search of its own, from above its pilots' steps */
+      const double start = PER_SAMPLE_START * fk_pilots_step_max(c->pilots, t);
       if (fk_step_search(c->d, c->alpha, c->ctx, t, c->t0, c->t1, 0,
-                         fmin(PER_SAMPLE_START * h, c->pilots->h_max), jet, &c->bad_t) < 0)
+                         fmin(start, c->pilots->h_max), jet, &c->bad_t) < 0)
         return FK_ENONFINITE;
       jet->t = t;
     } else if (rc > 0) {

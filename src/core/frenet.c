@@ -46,7 +46,13 @@ int fk_frenet_from_jet(const fk_jet *jet, fk_frenet *out) {
   const double cn = norm(c);
   /* (|c| / cn) . ec rather than |c| . ec / cn: the product can overflow
    * where the quotient cannot */
-  const double dcn = cn > 0 ? fk_vec3_dot(fk_vec3_scale(vabs(c), 1.0 / cn), ec) : norm(ec);
+  /* d|c| = c^ . dc = dalpha' . (alpha'' x c^) + dalpha'' . (c^ x alpha'): each
+   * error against the exact vector it multiplies, so what cancels inside
+   * the cross products is not charged (per component |c^ . ec| would) */
+  const fk_vec3 ch = cn > 0 ? fk_vec3_scale(c, 1.0 / cn) : (fk_vec3){0, 0, 0};
+  const double dcn = cn > 0 ? fk_vec3_dot(e1, vabs(fk_vec3_cross(d2, ch))) +
+                                  fk_vec3_dot(e2, vabs(fk_vec3_cross(ch, d1)))
+                            : norm(ec);
   /* divided one factor at a time: v^3 overflows for |alpha'| > 1e102 while
    * kappa itself is representable (the twisted cubic at t = 1e60) */
   f.curvature = cn / v / v / v;
@@ -66,10 +72,12 @@ int fk_frenet_from_jet(const fk_jet *jet, fk_frenet *out) {
   f.B_error = 2.0 * norm(ec) / cn;
   f.N_error = f.B_error + f.T_error;
 
-  /* det = c . alpha''': d(det) <= sum |c_i| e3_i + |alpha'''_i| ec_i */
+  /* det = [alpha' alpha'' alpha''']: to first order d(det) = dalpha' .
+   * (alpha'' x alpha''') + dalpha'' . (alpha''' x alpha') + dalpha''' . c */
   const double det = fk_vec3_dot(c, d3);
   f.torsion = det / cn / cn;
-  const double ddet = fk_vec3_dot(vabs(c), e3) + fk_vec3_dot(vabs(d3), ec);
+  const double ddet = fk_vec3_dot(e1, vabs(fk_vec3_cross(d2, d3))) +
+                      fk_vec3_dot(e2, vabs(fk_vec3_cross(d3, d1))) + fk_vec3_dot(e3, vabs(c));
   f.torsion_error = ddet / cn / cn + 2.0 * fabs(f.torsion) * dcn / cn;
   *out = f;
   return 0;

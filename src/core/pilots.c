@@ -73,21 +73,35 @@ fk_status fk_pilots_refine(const fk_diff *d, fk_alpha_fn alpha, const void *ctx,
   return FK_OK;
 }
 
-double fk_pilots_step(const fk_pilots *p, double t) {
+/* The verified pilots next to t: a (before, or -1) and b (after, or n). */
+static void neighbours(const fk_pilots *p, double t, long *a, long *b) {
   size_t lo = 0, hi = p->n; /* the first pilot at or after t: hi */
   while (lo < hi) {
     const size_t mid = (lo + hi) / 2;
     if (p->t[mid] < t) lo = mid + 1;
     else hi = mid;
   }
-  long a = (long)lo - 1, b = (long)lo;
-  while (a >= 0 && isnan(p->h[a])) a--;
-  while (b < (long)p->n && isnan(p->h[b])) b++;
+  *a = (long)lo - 1;
+  *b = (long)lo;
+  while (*a >= 0 && isnan(p->h[*a])) --*a;
+  while (*b < (long)p->n && isnan(p->h[*b])) ++*b;
+}
+
+double fk_pilots_step(const fk_pilots *p, double t) {
+  long a, b;
+  neighbours(p, t, &a, &b);
   if (a < 0 && b >= (long)p->n) return p->h_max;
   if (a < 0) return p->h[b];
   if (b >= (long)p->n) return p->h[a];
   const double u = (t - p->t[a]) / (p->t[b] - p->t[a]);
   return exp((1 - u) * log(p->h[a]) + u * log(p->h[b]));
+}
+
+double fk_pilots_step_max(const fk_pilots *p, double t) {
+  long a, b;
+  neighbours(p, t, &a, &b);
+  const double ha = a >= 0 ? p->h[a] : 0, hb = b < (long)p->n ? p->h[b] : 0;
+  return ha > hb ? ha : (hb > 0 ? hb : p->h_max);
 }
 
 void fk_pilots_free(fk_pilots *p) {

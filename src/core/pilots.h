@@ -8,6 +8,7 @@
  *                              double t0, double t1, double dt, fk_pilots *p,
  *                              double *bad_t);
  *   double    fk_pilots_step(const fk_pilots *p, double t);
+ *   double    fk_pilots_step_max(const fk_pilots *p, double t);
  *   void      fk_pilots_free(fk_pilots *p);
  *
  * A pilot is fk_step_search at one point, inside [t0, t1] (a pilot never
@@ -47,6 +48,10 @@ fk_status fk_pilots_refine(const fk_diff *d, fk_alpha_fn alpha, const void *ctx,
 /* The step at t: the neighbouring verified pilots' steps interpolated in
  * log h, linearly in t (h_max where no pilot verified). */
 double fk_pilots_step(const fk_pilots *p, double t);
+
+/* The larger of the neighbouring verified pilots' steps (h_max if none):
+ * where a search at t should start. */
+double fk_pilots_step_max(const fk_pilots *p, double t);
 
 void fk_pilots_free(fk_pilots *p);
 

@@ -222,10 +222,17 @@ static void test_twisted_cubic(void) {
   CHECK(e.k <= 1e-8 && e.t <= 1e-8); /* issue: 1e-8 on [-3, 3] */
   check_so3(&f);
   fk_frames_free(&f);
-  /* A range whose scale varies a thousandfold gets per-sample steps and
-   * stays accurate: the curvature falls to ~1e-6 at |t| = 100. */
-  CHECK(fk_frames_compute(c->alpha, NULL, -100, 100, 400, 8, &f, NULL) == FK_OK);
+  /* A range whose scale varies a thousandfold (the curvature falls to
+   * ~2e-9 at |t| = 100) stays accurate. At order 2, whose truncation sees
+   * alpha''' != 0, the best step varies with it and each sample gets its
+   * own; at order 8 the cubic is differentiated exactly, only rounding is
+   * left and one step serves. */
+  CHECK(fk_frames_compute(c->alpha, NULL, -100, 100, 400, 2, &f, NULL) == FK_OK);
   CHECK(f.step_mode == FK_STEP_PER_SAMPLE);
+  e = check_against(&f, cubic_truth);
+  CHECK(e.k <= 1e-5 && e.t <= 1e-5); /* order 2: ~(h / L)^2 at h ~ 1e-3 L */
+  fk_frames_free(&f);
+  CHECK(fk_frames_compute(c->alpha, NULL, -100, 100, 400, 8, &f, NULL) == FK_OK);
   e = check_against(&f, cubic_truth);
   CHECK(e.k <= 1e-8 && e.t <= 1e-8);
   fk_frames_free(&f);

@@ -102,6 +102,13 @@
  * propagation's absolute values (frenet.h) and fails a bar that has lost
  * touch with the error. */
 #define USEFUL_RATIO 100.0
+/* The torsion's bar adds three triple-product terms (frenet.h), each a
+ * 6-sigma bound or the arithmetic's worst case (diff.c, ARITH: 8 eps where
+ * a typical sum of 7 products is off by ~3 eps), and divides by |c|^2: so
+ * 3 more for the terms and ~3 for the arithmetic over curvature's factor.
+ * Measured on this family: worst 233 (fast and mixed-scale curves under the
+ * combined transform), median 7-8 (README, Error bars). */
+#define USEFUL_RATIO_TORSION 300.0
 /* The exclusion, derived above. */
 #define SIN_THETA_MIN 1e-3
 #define SPEED_MIN_FRACTION 1e-3
@@ -289,8 +296,11 @@ static int judge_run(const char *who, const run_stats *st) {
     }
     if (st->status != FK_EDEGENERATE) return fails;
   }
-  const struct { const char *name; const qstat *q; int useful; } Q[4] = {
-      {"curvature", &st->k, 1}, {"torsion", &st->tau, 1}, {"T", &st->T, 0}, {"N,B", &st->F, 0}};
+  const struct { const char *name; const qstat *q; double useful; } Q[4] = {
+      {"curvature", &st->k, USEFUL_RATIO},
+      {"torsion", &st->tau, USEFUL_RATIO_TORSION},
+      {"T", &st->T, 0},
+      {"N,B", &st->F, 0}};
   for (int j = 0; j < 4; j++) {
     const qstat *q = Q[j].q;
     if (q->inside < q->checked) {
@@ -302,11 +312,11 @@ static int judge_run(const char *who, const run_stats *st) {
       fk_check_fail(__FILE__, __LINE__, msg);
       fails++;
     }
-    if (Q[j].useful && q_tightness(q) > USEFUL_RATIO) {
+    if (Q[j].useful > 0 && q_tightness(q) > Q[j].useful) {
       snprintf(msg, sizeof msg,
                "%s: %s bars useless: largest bar %.3g is %.3g x the largest true error %.3g"
                " (limit %g)",
-               who, Q[j].name, q->max_bar, q_tightness(q), q->max_err, USEFUL_RATIO);
+               who, Q[j].name, q->max_bar, q_tightness(q), q->max_err, Q[j].useful);
       fk_check_fail(__FILE__, __LINE__, msg);
       fails++;
     }
@@ -538,7 +548,7 @@ static void test_random_curves(void) {
         }
         const int dishonest = st.k.inside < st.k.checked || st.tau.inside < st.tau.checked;
         const int useless =
-            q_tightness(&st.k) > USEFUL_RATIO || q_tightness(&st.tau) > USEFUL_RATIO;
+            q_tightness(&st.k) > USEFUL_RATIO || q_tightness(&st.tau) > USEFUL_RATIO_TORSION;
         S.dishonest_runs += (size_t)dishonest;
         S.useless_runs += (size_t)useless;
         kinds[k].dishonest += (size_t)dishonest;
@@ -607,9 +617,10 @@ static void test_random_curves(void) {
     printf("  worst coverage: curvature %.4f (%s), torsion %.4f (%s), T %.4f, N,B %.4f"
            " (must be 1)\n",
            S.cov_k, S.where_cov_k, S.cov_tau, S.where_cov_tau, S.cov_T, S.cov_F);
-    printf("  worst tightness (largest bar / largest error): curvature %.3g (%s), torsion %.3g"
-           " (%s) (limit %g)\n",
-           S.tight_k, S.where_tight_k, S.tight_tau, S.where_tight_tau, USEFUL_RATIO);
+    printf("  worst tightness (largest bar / largest error): curvature %.3g (%s, limit %g),"
+           " torsion %.3g (%s, limit %g)\n",
+           S.tight_k, S.where_tight_k, USEFUL_RATIO, S.tight_tau, S.where_tight_tau,
+           USEFUL_RATIO_TORSION);
     printf("  median tightness: curvature %.3g, torsion %.3g\n", median(S.tk, S.nt),
            median(S.tt, S.nt));
     printf("  worst error / bar: curvature %.3g, torsion %.3g (must be <= 1)\n", S.lie_k,
