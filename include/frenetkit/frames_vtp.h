@@ -13,7 +13,8 @@
  *   t, T, N, B, curvature, torsion, curvature_error, torsion_error, speed,
  *   arclength, speed_rate, tangent_error, frame_error, quaternion (4: a b c d, scalar first), rotation_vector,
  *   darboux (tau T + kappa B), degenerate (UInt8: 1 where the frame is
- *   undefined),
+ *   undefined), unverified (UInt8: 1 where no difference step passed the
+ *   check of diff.h; the four bars are +infinity there),
  * N being the active Normals. The tube (tube.h) is triangle strips in
  * single precision with outward Normals and the scalar arrays t, curvature,
  * torsion, curvature_error, torsion_error, speed, arclength (Float32), the

@@ -81,7 +81,8 @@ fk_vtk_status fk_frames_curve_poly(size_t n, fk_vtk_poly **poly, fk_frames *view
     *slot_of(view, &curve_arrays[k]) = a;
   }
   view->degenerate = fk_vtk_poly_array_u8(p, "degenerate", 1);
-  if (!view->degenerate)
+  view->unverified = fk_vtk_poly_array_u8(p, "unverified", 1);
+  if (!view->degenerate || !view->unverified)
     return fk_vtp_fail(p, err, errlen, where, "cannot allocate a point array");
   if (fk_vtk_poly_set_normals(p, "N") != FK_VTK_OK)
     return fk_vtp_fail(p, err, errlen, where, "cannot set the normals");
@@ -98,6 +99,7 @@ fk_vtk_status fk_frames_write_curve(const fk_frames *f, const char *path,
   if (s != FK_VTK_OK) return s;
   memcpy(view.point, f->point, f->n * sizeof *f->point);
   memcpy(view.degenerate, f->degenerate, f->n);
+  memcpy(view.unverified, f->unverified, f->n);
   for (size_t k = 0; k < NSLOTS; k++)
     memcpy(*slot_of(&view, &curve_arrays[k]), *slot_of((fk_frames *)f, &curve_arrays[k]),
            f->n * (size_t)curve_arrays[k].ncomp * sizeof(double));

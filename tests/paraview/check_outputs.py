@@ -13,7 +13,10 @@ fetches the data (servermanager.Fetch) and checks:
       t 1, T 3, N 3, B 3, curvature 1, torsion 1, curvature_error 1,
       torsion_error 1, speed 1, arclength 1, speed_rate 1, tangent_error 1, frame_error 1,
       quaternion 4 (a b c d, scalar
-      first), rotation_vector 3, darboux 3, degenerate 1 (unsigned char or int);
+      first), rotation_vector 3, darboux 3, degenerate 1, unverified 1 (unsigned
+      char or int);
+    * unverified is 0 everywhere: every curve these tests write is smooth, so
+      a step must verify at every sample (diff.h), and the bars are finite;
       (--allow-extra-arrays accepts further arrays besides these);
     * every array has one tuple per point; no NaN/inf in points or arrays;
     * N is the active Normals;
@@ -77,7 +80,8 @@ CURVE_ARRAYS = [("t", 1), ("T", 3), ("N", 3), ("B", 3), ("curvature", 1), ("tors
                 ("curvature_error", 1), ("torsion_error", 1), ("speed", 1), ("arclength", 1),
                 ("speed_rate", 1), ("tangent_error", 1), ("frame_error", 1),
                 ("quaternion", 4), ("rotation_vector", 3), ("darboux", 3), ("rmf_normal", 3),
-                ("rmf_binormal", 3), ("twist", 1), ("inflection", 1), ("degenerate", 1)]
+                ("rmf_binormal", 3), ("twist", 1), ("inflection", 1), ("degenerate", 1),
+                ("unverified", 1)]
 TUBE_SCALARS = ["t", "curvature", "torsion", "curvature_error", "torsion_error", "speed",
                 "arclength"]
 BACKGROUND = (1.0, 1.0, 1.0)  # white; the scalar bar text is set to black
@@ -194,10 +198,11 @@ def check_curve(ck, path, allow_extra):
                      f"{name} has {a.GetNumberOfComponents()} components, want {ncomp}")
             ck.check(a.GetNumberOfTuples() == n, where,
                      f"{name} has {a.GetNumberOfTuples()} tuples, want {n} (one per point)")
-    if "degenerate" in arrays:
-        ck.check(arrays["degenerate"][0].GetDataType() in (VTK_UNSIGNED_CHAR, VTK_INT), where,
-                 f"degenerate is {arrays['degenerate'][0].GetDataTypeAsString()}, want "
-                 "unsigned char or int")
+    for flag in ("degenerate", "unverified"):
+        if flag in arrays:
+            ck.check(arrays[flag][0].GetDataType() in (VTK_UNSIGNED_CHAR, VTK_INT), where,
+                     f"{flag} is {arrays[flag][0].GetDataTypeAsString()}, want "
+                     "unsigned char or int")
     all_finite(ck, where, pd, arrays)
     nrm = pdat.GetNormals()
     ck.check(nrm is not None and nrm.GetName() == "N", where,
@@ -233,6 +238,8 @@ def check_curve(ck, path, allow_extra):
                  f"{name} < 0 at {bad.size} points (first: point {bad[:1]}, "
                  f"value {v[name][bad[:1], 0]})")
 
+    unv = np.flatnonzero(v["unverified"][:, 0] != 0)
+    ck.check(unv.size == 0, where, f"{unv.size} samples unverified (first: point {unv[:1]})")
     reg = np.flatnonzero(v["degenerate"][:, 0] == 0)
     print(f"  {where}: {n} points, {reg.size} regular", flush=True)
     if reg.size == 0:

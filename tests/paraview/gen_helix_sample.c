@@ -92,7 +92,7 @@ int main(int argc, char **argv)
     const double w = sqrt(HA * HA + HC * HC);
     fk_vtk_poly *line, *tube;
     double *x, *t, *T, *N, *B, *kap, *tau, *kerr, *terr, *speed, *arc, *sr, *te, *fe, *q, *rv, *dv, *rn, *rb, *tw;
-    unsigned char *deg, *infl;
+    unsigned char *deg, *unv, *infl;
     double *tx, *tn, *tt, *tk, *tq, *tke, *tte, *tsp, *tarc;
     int64_t *off, *con;
     int i, j, status = 0, defect = 0;
@@ -140,8 +140,9 @@ int main(int argc, char **argv)
     tw = fk_vtk_poly_array_f64(line, "twist", 1);
     infl = fk_vtk_poly_array_u8(line, "inflection", 1);
     deg = fk_vtk_poly_array_u8(line, "degenerate", 1);
+    unv = fk_vtk_poly_array_u8(line, "unverified", 1);
     if (!(t && T && N && B && kap && tau && kerr && terr && speed && arc && sr && te && fe && q && rv && dv && rn &&
-          rb && tw && infl && deg))
+          rb && tw && infl && deg && unv))
         return fail(line, "arrays");
     for (i = 0; i < NSAMP; i++) {
         double ti = 4 * PI * i / (NSAMP - 1), s = sin(ti), c = cos(ti), F[3][3];
@@ -175,6 +176,7 @@ int main(int argc, char **argv)
         arc[i] = w * ti;
         sr[i] = te[i] = fe[i] = 0;
         deg[i] = 0;
+        unv[i] = 0;
         for (j = 0; j < 3; j++) {
             F[j][0] = T[3 * i + j];
             F[j][1] = N[3 * i + j];
