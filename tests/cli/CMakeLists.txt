@@ -25,27 +25,32 @@ endforeach()
 
 # valgrind-clean: no invalid access, no uninitialised read, no leak, on a
 # successful run and on a refused one (not under the sanitizers, which
-# cannot share a process with valgrind).
+# cannot share a process with valgrind). Every run goes through
+# valgrind_run.py STATUS, which passes only if the program's exit status is
+# exactly STATUS and valgrind printed nothing (its errors turn the status
+# into 99). Not CTest's WILL_FAIL for the refused run: WILL_FAIL inverts the
+# verdict, FAIL_REGULAR_EXPRESSION matches included, so "==123== Invalid
+# read" with exit 99 used to pass. cli.valgrind_selftest proves the failure
+# path: valgrind_run.py must fail on a program with each kind of error.
 find_program(FK_VALGRIND valgrind)
 if(FK_VALGRIND AND NOT FK_SANITIZE)
+  set(_fk_vg_opts --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite -q)
+  # _fk_vg STATUS: the command prefix for a run that must exit STATUS
+  macro(_fk_vg_prefix status)
+    set(_fk_vg ${FK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/valgrind_run.py ${status}
+        ${FK_VALGRIND} ${_fk_vg_opts} -- $<TARGET_FILE:frenetkit_cli>)
+  endmacro()
+  # helix: analysed, exit 0; line: no Frenet frame anywhere, refused, exit 1
   foreach(case "helix;0" "line;1")
     list(GET case 0 curve)
     list(GET case 1 status)
+    _fk_vg_prefix(${status})
     add_test(NAME cli.valgrind_${curve}
-      COMMAND ${FK_VALGRIND} --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite
-              -q $<TARGET_FILE:frenetkit_cli> analyze ${curve} -n 300
-              -o ${CMAKE_CURRENT_BINARY_DIR}/valgrind_out)
-    # exit 99 means valgrind found an error; the CLI's own status must match
-    if(status EQUAL 0)
-      set_tests_properties(cli.valgrind_${curve} PROPERTIES TIMEOUT 300)
-    else()
-      set_tests_properties(cli.valgrind_${curve} PROPERTIES WILL_FAIL TRUE TIMEOUT 300
-        FAIL_REGULAR_EXPRESSION "==[0-9]+== [A-Z]")
-    endif()
+      COMMAND ${_fk_vg} analyze ${curve} -n 300 -o ${CMAKE_CURRENT_BINARY_DIR}/valgrind_out)
+    set_tests_properties(cli.valgrind_${curve} PROPERTIES TIMEOUT 300)
   endforeach()
   # The newer commands, each once on a successful run.
-  set(_fk_vg ${FK_VALGRIND} --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite -q
-      $<TARGET_FILE:frenetkit_cli>)
+  _fk_vg_prefix(0)
   add_test(NAME cli.valgrind_track COMMAND ${_fk_vg} track
            ${PROJECT_SOURCE_DIR}/curves/examples/holding_gps.csv --csv
            -o ${CMAKE_CURRENT_BINARY_DIR}/valgrind_out)
@@ -57,4 +62,13 @@ if(FK_VALGRIND AND NOT FK_SANITIZE)
            -o ${CMAKE_CURRENT_BINARY_DIR}/valgrind_out)
   set_tests_properties(cli.valgrind_track cli.valgrind_ride cli.valgrind_geodesic
                        cli.valgrind_aircraft PROPERTIES TIMEOUT 600)
+  # The failure path: a program that exits 1 after an invalid read, an
+  # uninitialised branch or a leak must fail valgrind_run.py 1; the same
+  # program without an error must pass it.
+  add_executable(valgrind_selftest_bad ${CMAKE_CURRENT_SOURCE_DIR}/valgrind_selftest_bad.c)
+  target_compile_options(valgrind_selftest_bad PRIVATE ${FK_WARNINGS})
+  add_test(NAME cli.valgrind_selftest
+    COMMAND ${FK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/valgrind_selftest.py
+            ${FK_VALGRIND} $<TARGET_FILE:valgrind_selftest_bad>)
+  set_tests_properties(cli.valgrind_selftest PROPERTIES TIMEOUT 120)
 endif()
