@@ -21,7 +21,9 @@ static const char help[] =
     "(or value), the tolerance with its justification, and PASS or FAIL.\n"
     "\n"
     "  --json       a JSON list of objects {id, claim, value, tolerance,\n"
-    "               relation, pass, justification, note, seed, trials}\n"
+    "               relation, pass, justification, note, seed, trials,\n"
+    "               draws, digest}; draws and digest: how many numbers a\n"
+    "               randomised claim drew from its stream, and a hash of them\n"
     "  --only ID    run one claim, e.g. --only \"Thm 23.4(i)\" (see --list)\n"
     "  --seed N     seed of the random inputs (default 23); each claim's stream\n"
     "               is derived from the seed and its id, so --only reproduces it\n"
@@ -43,6 +45,7 @@ static int parse_options(int argc, char **argv, options *o) {
   o->only = NULL;
   o->ctx.seed = DEFAULT_SEED;
   o->ctx.trials = DEFAULT_TRIALS;
+  o->ctx.stream = NULL;
   for (i = 1; i < argc; i++) {
     const char *a = argv[i], *s;
     if (!strcmp(a, "--json")) {
@@ -94,7 +97,7 @@ static void json_number(FILE *f, double x) {
 }
 
 static void print_json_row(FILE *f, const fk_vcheck *c, const fk_vresult *r,
-                           const fk_vctx *ctx, int first) {
+                           const fk_vctx *ctx, const fk_vstream *drawn, int first) {
   fputs(first ? "[\n  {" : ",\n  {", f);
   fputs("\"id\": ", f); json_string(f, c->id);
   fputs(", \"claim\": ", f); json_string(f, c->claim);
@@ -105,9 +108,11 @@ static void print_json_row(FILE *f, const fk_vcheck *c, const fk_vresult *r,
   fputs(", \"justification\": ", f); json_string(f, r->justification);
   fputs(", \"note\": ", f); json_string(f, r->note);
   if (c->randomised)
-    fprintf(f, ", \"seed\": %llu, \"trials\": %zu", (unsigned long long)ctx->seed, ctx->trials);
+    fprintf(f, ", \"seed\": %llu, \"trials\": %zu, \"draws\": %zu, \"digest\": \"%016llx\"",
+            (unsigned long long)ctx->seed, ctx->trials, drawn->draws,
+            (unsigned long long)drawn->digest);
   else
-    fputs(", \"seed\": null, \"trials\": null", f);
+    fputs(", \"seed\": null, \"trials\": null, \"draws\": null, \"digest\": null", f);
   fputc('}', f);
 }
 
@@ -140,13 +145,17 @@ int fk_cmd_verify(int argc, char **argv) {
   for (i = 0; i < n; i++) {
     const fk_vcheck *c = fk_verify_at(i);
     fk_vresult r;
+    fk_vstream drawn; /* what this check drew from its random stream */
     if (o.only && c != o.only) continue;
     memset(&r, 0, sizeof r);
     r.value = NAN;
     r.tolerance = NAN;
+    fk_vstream_reset(&drawn);
+    o.ctx.stream = &drawn;
     c->run(&o.ctx, &r);
+    o.ctx.stream = NULL;
     if (!passes(&r)) failed++;
-    if (o.json) print_json_row(stdout, c, &r, &o.ctx, ran == 0);
+    if (o.json) print_json_row(stdout, c, &r, &o.ctx, &drawn, ran == 0);
     else print_table_row(stdout, c, &r);
     ran++;
   }

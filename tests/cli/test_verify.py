@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """Tests of `frenetkit verify`: every claim of chapter 23 passes (exit
 status), --json parses and every object has its keys, --only runs one
-claim and refuses an unknown id with a usage error, the seed is printed
-and changes the random inputs, and the option errors follow the CLI's
-conventions (one line on stderr naming the bad input, exit 2).
+claim and refuses an unknown id with a usage error, the seed is printed,
+a new seed changes every randomised claim's inputs (the digest of its
+draws) and the same seed repeats them exactly, and the option errors
+follow the CLI's conventions (one line on stderr naming the bad input,
+exit 2).
 
 usage: test_verify.py FRENETKIT GROUP   (GROUP: see the functions named case_*)
 """
@@ -14,7 +16,11 @@ import sys
 FK = sys.argv[1]
 failures = 0
 KEYS = ("id", "claim", "value", "tolerance", "relation", "pass",
-        "justification", "note", "seed", "trials")
+        "justification", "note", "seed", "trials", "draws", "digest")
+# Randomised claims whose value is a continuous function of the random inputs
+# (a max of finite-difference or root-finding residuals, never a count or a
+# max error quantised to a few ulps): a new seed must change the value itself.
+CONTINUOUS = ("Sec 23.6 gimbal lock", "Lemma 23.18")
 # Claims the brief requires (the ones not needing euler.h or rotation_curve.h).
 REQUIRED = ("Lemma 23.2", "(23.9)", "Lemma 23.3", "Thm 23.4(i)", "Thm 23.4(ii)",
             "Lemma 23.5", "Cor 23.6", "Lemma 23.8(i)", "Lemma 23.8(ii)",
@@ -106,8 +112,8 @@ def case_json():
             fail(f"--json: {r['id']}: pass {r['pass']} but {v} {r['relation']} {t} is {want}")
         if not r["pass"]:
             fail(f"--json: {r['id']} fails: {v} {r['relation']} {t}")
-        if (r["seed"] is None) != (r["trials"] is None):
-            fail(f"--json: {r['id']}: seed and trials must both be set or both null")
+        if len({r[k] is None for k in ("seed", "trials", "draws", "digest")}) != 1:
+            fail(f"--json: {r['id']}: seed, trials, draws, digest must all be set or all null")
     for need in REQUIRED:
         if need not in ids:
             fail(f"--json: claim {need!r} missing")
@@ -131,20 +137,48 @@ def case_only():
         fail("--only Lemma 23.2 does not reproduce the full run's value")
 
 
+def by_id(rows):
+    return {r["id"]: r for r in rows}
+
+
 def case_seed():
     rc, out, err = run("--seed", "12345", "--trials", "20")
     if rc != 0 or "seed 12345" not in out or "20 trials" not in out:
         fail(f"--seed 12345 --trials 20: exit {rc}, header {out.splitlines()[:1]}")
-    _, a = load_json(["--seed", "1", "--trials", "20", "--only", "Cor 23.6"])
-    _, b = load_json(["--seed", "2", "--trials", "20", "--only", "Cor 23.6"])
-    _, c = load_json(["--seed", "1", "--trials", "20", "--only", "Cor 23.6"])
-    if not (a and b and c) or a[0]["seed"] != 1 or a[0]["trials"] != 20:
-        fail("--json does not carry seed and trials")
-    elif a[0]["value"] != c[0]["value"]:
-        fail("the same seed gave different values")
+    _, a = load_json(["--seed", "1", "--trials", "20"])
+    _, b = load_json(["--seed", "2", "--trials", "20"])
+    _, c = load_json(["--seed", "1", "--trials", "20"])
+    a, b, c = by_id(a), by_id(b), by_id(c)
+    randomised = [i for i, r in a.items() if r["seed"] is not None]
+    if not a or len(a) != len(b) or len(a) != len(c) or len(randomised) < 40:
+        fail(f"--json: {len(a)}/{len(b)}/{len(c)} rows, {len(randomised)} randomised")
+        return
+    for i in randomised:
+        ra, rb, rc_ = a[i], b[i], c[i]
+        if ra["seed"] != 1 or rb["seed"] != 2 or ra["trials"] != 20:
+            fail(f"{i}: --json does not carry seed and trials ({ra['seed']}, {ra['trials']})")
+        # every trial draws at least one number from the claim's stream
+        if not ra["draws"] >= 20:
+            fail(f"{i}: {ra['draws']} draws for 20 trials")
+        # the same seed repeats the inputs and everything measured on them
+        for k in ("value", "note", "digest", "draws"):
+            if ra[k] != rc_[k]:
+                fail(f"{i}: seed 1 twice gave different {k}: {ra[k]!r} vs {rc_[k]!r}")
+        # another seed draws other inputs (a 64-bit digest of them: equal
+        # digests by chance have probability 2^-64)
+        if ra["digest"] == rb["digest"]:
+            fail(f"{i}: seeds 1 and 2 drew the same inputs (digest {ra['digest']})")
+    for i in CONTINUOUS:
+        if i not in a or a[i]["value"] == b[i]["value"]:
+            fail(f"{i}: seeds 1 and 2 gave the same value {a.get(i, {}).get('value')!r}")
+    # a deterministic claim draws nothing and reports no seed
     _, det = load_json(["--only", "Thm 23.9"])
-    if det and det[0]["seed"] is not None:
-        fail("a deterministic claim reports a seed")
+    if det and (det[0]["seed"] is not None or det[0]["draws"] is not None):
+        fail("a deterministic claim reports a seed or draws")
+    # --only draws the same inputs as the full run
+    _, one = load_json(["--seed", "1", "--trials", "20", "--only", "Lemma 23.18"])
+    if not one or one[0]["digest"] != a["Lemma 23.18"]["digest"]:
+        fail("--only 'Lemma 23.18' does not draw the full run's inputs")
 
 
 def case_usage():

@@ -11,17 +11,31 @@
 #include "frenetkit/vec3.h"
 #include "verify.h"
 
+#define FNV_OFFSET 1469598103934665603ull
+#define FNV_PRIME 1099511628211ull
+
 static uint64_t next(fk_vrng *g) { /* splitmix64 */
   uint64_t z = (g->state += 0x9E3779B97F4A7C15ull);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+  z ^= z >> 31;
+  if (g->record) {
+    g->record->digest = (g->record->digest ^ z) * FNV_PRIME;
+    g->record->draws++;
+  }
+  return z;
 }
 
 void fk_vrng_init(fk_vrng *g, const fk_vctx *ctx, const char *id) {
-  uint64_t h = 1469598103934665603ull; /* FNV-1a of the id */
-  for (; *id; id++) h = (h ^ (unsigned char)*id) * 1099511628211ull;
+  uint64_t h = FNV_OFFSET; /* FNV-1a of the id */
+  for (; *id; id++) h = (h ^ (unsigned char)*id) * FNV_PRIME;
   g->state = ctx->seed ^ h;
+  g->record = ctx->stream;
+}
+
+void fk_vstream_reset(fk_vstream *s) {
+  s->digest = FNV_OFFSET;
+  s->draws = 0;
 }
 
 double fk_vrng_uniform(fk_vrng *g, double lo, double hi) {

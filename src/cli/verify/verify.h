@@ -37,9 +37,21 @@
 
 #define FK_VEPS DBL_EPSILON /* 2^-52, twice the unit roundoff */
 
+/* What one check drew from its random stream: the number of draws and a
+ * digest (FNV-1a over the raw 64-bit outputs). The runner prints both for
+ * each randomised claim, so a test can see that the seed changes the
+ * inputs and that the same seed repeats them exactly, whatever the
+ * claim's value (a max error like 2.2e-16 may well repeat). */
+typedef struct fk_vstream {
+  uint64_t digest;
+  size_t draws;
+} fk_vstream;
+
 typedef struct fk_vctx {
   uint64_t seed;
-  size_t trials; /* random inputs per randomised check */
+  size_t trials;      /* random inputs per randomised check */
+  fk_vstream *stream; /* if not NULL, every draw of every fk_vrng made from
+                         this context is recorded here */
 } fk_vctx;
 
 typedef enum fk_vrel {
@@ -80,10 +92,16 @@ extern const size_t fk_verify_23_1_n, fk_verify_23_2_n, fk_verify_23_3_n,
 
 /* ---- helpers shared by the checks (common.c) ---------------------------- */
 
-typedef struct fk_vrng { uint64_t state; } fk_vrng;
+typedef struct fk_vrng {
+  uint64_t state;
+  fk_vstream *record; /* ctx->stream: where the draws are recorded */
+} fk_vrng;
 
-/* The stream for one check: splitmix64 from seed mixed with a hash of id. */
+/* The stream for one check: splitmix64 from seed mixed with a hash of id;
+ * its draws are recorded in ctx->stream (if set). */
 void fk_vrng_init(fk_vrng *g, const fk_vctx *ctx, const char *id);
+/* An empty record: no draws, the digest's starting value. */
+void fk_vstream_reset(fk_vstream *s);
 double fk_vrng_uniform(fk_vrng *g, double lo, double hi);
 /* A unit vector, uniform in direction (rejection from the cube). */
 fk_vec3 fk_vrng_unit_vec(fk_vrng *g);
