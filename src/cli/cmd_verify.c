@@ -19,11 +19,17 @@ static const char help[] =
     "equations, exercises) with frenetkit's own functions, and prints one row\n"
     "per claim: its id as the chapter names it, the claim, the measured error\n"
     "(or value), the tolerance with its justification, and PASS or FAIL.\n"
+    "Tolerances come from rounding and truncation analyses, never from the\n"
+    "library's error bars. Where the library gives a bar on what a claim\n"
+    "measures, the row shows it, and the claim passes only if the bar is also\n"
+    "honest (no true error above it) and informative (no larger than the\n"
+    "method's documented accuracy allows: bar <= bar_limit).\n"
     "\n"
     "  --json       a JSON list of objects {id, claim, value, tolerance,\n"
-    "               relation, pass, justification, note, seed, trials,\n"
-    "               draws, digest}; draws and digest: how many numbers a\n"
-    "               randomised claim drew from its stream, and a hash of them\n"
+    "               relation, pass, justification, note, bar, bar_limit,\n"
+    "               bar_ratio, bar_pass, seed, trials, draws, digest};\n"
+    "               draws and digest: how many numbers a randomised claim drew\n"
+    "               from its stream, and a hash of them\n"
     "  --only ID    run one claim, e.g. --only \"Thm 23.4(i)\" (see --list)\n"
     "  --seed N     seed of the random inputs (default 23); each claim's stream\n"
     "               is derived from the seed and its id, so --only reproduces it\n"
@@ -75,8 +81,16 @@ static int parse_options(int argc, char **argv, options *o) {
   return 0;
 }
 
+/* The library's bar, where the check reports one: honest (no sample's true
+ * error above it) and informative (no larger than the accuracy the method
+ * documents); NaN fails. */
+static int bar_passes(const fk_vresult *r) {
+  return !r->has_bar || (r->bar_ratio <= 1.0 && r->bar <= r->bar_limit);
+}
+
 static int passes(const fk_vresult *r) {
   if (r->error || isnan(r->value) || isnan(r->tolerance)) return 0;
+  if (!bar_passes(r)) return 0;
   return r->rel == FK_VREL_GE ? r->value >= r->tolerance : r->value <= r->tolerance;
 }
 
@@ -107,6 +121,14 @@ static void print_json_row(FILE *f, const fk_vcheck *c, const fk_vresult *r,
   fprintf(f, ", \"pass\": %s", passes(r) ? "true" : "false");
   fputs(", \"justification\": ", f); json_string(f, r->justification);
   fputs(", \"note\": ", f); json_string(f, r->note);
+  if (r->has_bar) {
+    fputs(", \"bar\": ", f); json_number(f, r->bar);
+    fputs(", \"bar_limit\": ", f); json_number(f, r->bar_limit);
+    fputs(", \"bar_ratio\": ", f); json_number(f, r->bar_ratio);
+    fprintf(f, ", \"bar_pass\": %s", bar_passes(r) ? "true" : "false");
+  } else {
+    fputs(", \"bar\": null, \"bar_limit\": null, \"bar_ratio\": null, \"bar_pass\": null", f);
+  }
   if (c->randomised)
     fprintf(f, ", \"seed\": %llu, \"trials\": %zu, \"draws\": %zu, \"digest\": \"%016llx\"",
             (unsigned long long)ctx->seed, ctx->trials, drawn->draws,
@@ -120,6 +142,10 @@ static void print_table_row(FILE *f, const fk_vcheck *c, const fk_vresult *r) {
   fprintf(f, "%-22s %-58s %10.3g  %s %-9.3g %s\n", c->id, c->claim, r->value,
           r->rel == FK_VREL_GE ? ">=" : "<=", r->tolerance, passes(r) ? "PASS" : "FAIL");
   fprintf(f, "%-22s tolerance: %s\n", "", r->justification);
+  if (r->has_bar)
+    fprintf(f, "%-22s bar: the library's own error bar %.3g (informative if <= %.3g); "
+               "max true error / bar %.3g (honest if <= 1): %s\n",
+            "", r->bar, r->bar_limit, r->bar_ratio, bar_passes(r) ? "ok" : "FAIL");
   if (r->note[0]) fprintf(f, "%-22s note: %s\n", "", r->note);
 }
 

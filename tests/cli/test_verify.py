@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """Tests of `frenetkit verify`: every claim of chapter 23 passes (exit
-status), --json parses and every object has its keys, --only runs one
-claim and refuses an unknown id with a usage error, the seed is printed,
-a new seed changes every randomised claim's inputs (the digest of its
-draws) and the same seed repeats them exactly, and the option errors
-follow the CLI's conventions (one line on stderr naming the bad input,
-exit 2).
+status), --json parses and every object has its keys, the verdict is the
+comparison the row states (value against tolerance, and the library's bar,
+where there is one, honest and informative), --only runs one claim and
+refuses an unknown id with a usage error, the seed is printed, a new seed
+changes every randomised claim's inputs (the digest of its draws) and the
+same seed repeats them exactly, and the option errors follow the CLI's
+conventions (one line on stderr naming the bad input, exit 2).
 
 usage: test_verify.py FRENETKIT GROUP   (GROUP: see the functions named case_*)
 """
@@ -16,7 +17,8 @@ import sys
 FK = sys.argv[1]
 failures = 0
 KEYS = ("id", "claim", "value", "tolerance", "relation", "pass",
-        "justification", "note", "seed", "trials", "draws", "digest")
+        "justification", "note", "bar", "bar_limit", "bar_ratio", "bar_pass",
+        "seed", "trials", "draws", "digest")
 # Randomised claims whose value is a continuous function of the random inputs
 # (a max of finite-difference or root-finding residuals, never a count or a
 # max error quantised to a few ulps): a new seed must change the value itself.
@@ -106,12 +108,26 @@ def case_json():
         if not isinstance(v, (int, float)) or not isinstance(t, (int, float)):
             fail(f"--json: {r['id']}: value/tolerance not numbers")
             continue
-        # the runner's verdict is the comparison it states
+        # the runner's verdict is the comparison it states: the value against
+        # the tolerance, and the bar (if any) honest and informative
+        bar_keys = ("bar", "bar_limit", "bar_ratio", "bar_pass")
+        if len({r[k] is None for k in bar_keys}) != 1:
+            fail(f"--json: {r['id']}: {bar_keys} must all be set or all null")
+            continue
         want = v <= t if r["relation"] == "<=" else v >= t
+        if r["bar_pass"] is not None:
+            bar_ok = r["bar_ratio"] <= 1 and r["bar"] <= r["bar_limit"]
+            if r["bar_pass"] != bar_ok:
+                fail(f"--json: {r['id']}: bar_pass {r['bar_pass']} but ratio "
+                     f"{r['bar_ratio']} <= 1 and {r['bar']} <= {r['bar_limit']} is {bar_ok}")
+            want = want and bar_ok
+            if r["relation"] != "<=":
+                fail(f"--json: {r['id']}: a bar on a '>=' claim")
         if r["pass"] != want:
-            fail(f"--json: {r['id']}: pass {r['pass']} but {v} {r['relation']} {t} is {want}")
+            fail(f"--json: {r['id']}: pass {r['pass']} but {v} {r['relation']} {t} "
+                 f"(bar {r['bar_pass']}) is {want}")
         if not r["pass"]:
-            fail(f"--json: {r['id']} fails: {v} {r['relation']} {t}")
+            fail(f"--json: {r['id']} fails: {v} {r['relation']} {t}, bar {r['bar_pass']}")
         if len({r[k] is None for k in ("seed", "trials", "draws", "digest")}) != 1:
             fail(f"--json: {r['id']}: seed, trials, draws, digest must all be set or all null")
     for need in REQUIRED:
@@ -161,7 +177,7 @@ def case_seed():
         if not ra["draws"] >= 20:
             fail(f"{i}: {ra['draws']} draws for 20 trials")
         # the same seed repeats the inputs and everything measured on them
-        for k in ("value", "note", "digest", "draws"):
+        for k in ("value", "note", "digest", "draws", "bar", "bar_ratio"):
             if ra[k] != rc_[k]:
                 fail(f"{i}: seed 1 twice gave different {k}: {ra[k]!r} vs {rc_[k]!r}")
         # another seed draws other inputs (a 64-bit digest of them: equal

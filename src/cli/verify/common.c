@@ -111,3 +111,10 @@ double fk_vframe_error(const fk_frenet *fr) {
   return sqrt(fr->T_error * fr->T_error + fr->N_error * fr->N_error +
               fr->B_error * fr->B_error);
 }
+
+void fk_vbar(fk_vresult *r, double bar, double bar_limit, double bar_ratio) {
+  r->has_bar = 1;
+  r->bar = bar;
+  r->bar_limit = bar_limit;
+  r->bar_ratio = bar_ratio;
+}

@@ -60,12 +60,25 @@ typedef enum fk_vrel {
                      NOT so: the value is how far from it) */
 } fk_vrel;
 
+/* The tolerance of a check is derived from a rounding or truncation
+ * analysis (written beside it), never from the library's error bars: a
+ * check graded by the bar of the thing it checks cannot fail. Where the
+ * library does give a bar on what is measured, the check reports it
+ * (fk_vbar) and the runner tests it separately, two ways:
+ *   honest:      bar_ratio = max over the samples of (true error / bar)
+ *                <= 1, the true error measured against a closed form;
+ *   informative: bar <= bar_limit, the largest bar that derivatives as
+ *                accurate as the method's documented accuracy would give
+ *                (a bar 10^6 times too large is honest and useless).
+ * bar and bar_limit are in the units of value and tolerance. */
 typedef struct fk_vresult {
   double value, tolerance;
   fk_vrel rel;
   int error;               /* 1: the check could not run (library status) */
-  char justification[400]; /* why the tolerance has that value */
-  char note[400];          /* anything else measured; may be empty */
+  int has_bar;             /* 1: bar, bar_limit, bar_ratio are set */
+  double bar, bar_limit, bar_ratio;
+  char justification[480]; /* why the tolerance has that value */
+  char note[480];          /* anything else measured; may be empty */
 } fk_vresult;
 
 typedef void (*fk_vfn)(const fk_vctx *ctx, fk_vresult *r);
@@ -129,5 +142,65 @@ double fk_vframe_error(const fk_frenet *fr);
 /* printf into r->justification / r->note. */
 void fk_vjust(fk_vresult *r, const char *fmt, ...);
 void fk_vnote(fk_vresult *r, const char *fmt, ...);
+
+/* Report the library's bar beside the tolerance (see fk_vresult). */
+void fk_vbar(fk_vresult *r, double bar, double bar_limit, double bar_ratio);
+
+/* ---- closed-form frames and the accuracy of the numerical ones ----------
+ * (exact_frames.c) The tolerances of the claims about curves. They come
+ * from the accuracy of the method, not from the library's bars, and not
+ * from the exact step the library picks today:
+ *
+ * An order-8 central difference for derivative m at step h errs by
+ * truncation ~ h^8 |alpha^(8+m)| plus rounding ~ ||w_m|| u |alpha| / h^m.
+ * diff.h's contract is ONE step for m = 1, 2, 3 where the third
+ * derivative's two parts balance, h0 ~ L eps^(1/11) for a curve of length
+ * scale L (diff.h's fk_diff_scale). Measured in double arithmetic with the
+ * exact weights (tests/cli/order8_window.py) on the helix, the twisted
+ * cubic on [-2, 2] and Viviani's curve, at every step in [h0/2, 2 h0]
+ * (h0 = 0.056 L: a factor 2 either way, so any step that deserves the
+ * name balanced), the worst relative error |D - alpha^(m)| / |alpha^(m)| is
+ * 9.8e-11 for m = 1, 2 and 3.3e-10 for m = 3 (at h0 itself: 3.8e-13 and
+ * 3.5e-11; theory: eps^(8/11) ||w_3|| = 1.7e-11). With a factor 3 for
+ * what the window's five steps and 60 points may miss:
+ *   |e_m| <= FK_VACC_D12 |alpha^(m)|, m = 1, 2;  |e3| <= FK_VACC_D3 |alpha'''|
+ * and, carried to first order as frenet.h carries the bars (norms, with
+ * sigma = |alpha'| |alpha''| / |c| >= 1, c = alpha' x alpha''; second-order
+ * terms are smaller by another factor 1e-9):
+ *   |dT| <= 2 r,  |dB| <= 4 r sigma,  |dN| <= |dT| + |dB|,  dv <= r v,
+ *   dkappa <= r kappa (2 sigma + 3),
+ *   dtau <= r3 (1 + 2 sigma) |alpha'''| / |c| + 4 r sigma |tau|,
+ * r = FK_VACC_D12, r3 = FK_VACC_D3. The closed forms themselves are
+ * rounded too: FK_VACC_CLOSED (1 + sigma) per vector (a normalisation and
+ * a cross product of unit-size numbers, ~8 roundings), relative for the
+ * scalars. Valid where |alpha^(m)| are of one size (the catalog's three
+ * curves on their default ranges); the twisted cubic at |t| = 10^6 has its
+ * own analysis in claims_23_7.c. */
+#define FK_VACC_D12 3e-10
+#define FK_VACC_D3 1e-9
+#define FK_VACC_CLOSED (8 * FK_VEPS)
+
+typedef struct fk_vexact {
+  fk_vec3 d1, d2, d3;              /* alpha', alpha'', alpha''' (closed form) */
+  fk_vec3 T, N, B;                 /* the frame they give (Theorem 7.13) */
+  double speed, curvature, torsion;
+  double sigma;                    /* |alpha'| |alpha''| / |alpha' x alpha''| */
+  /* a priori bounds on the LIBRARY's errors (as above), and the rounding
+   * of the closed forms, to be added when the two are compared */
+  double T_tol, N_tol, B_tol, F_tol; /* F: Frobenius norm of [T N B] */
+  double speed_tol, curvature_tol, torsion_tol;
+  double closed;                   /* rounding of the closed-form vectors */
+} fk_vexact;
+
+/* From closed-form derivatives. Returns 0, or -1 if c = alpha' x alpha''
+ * is 0 (no frame). */
+int fk_vexact_from(fk_vec3 d1, fk_vec3 d2, fk_vec3 d3, fk_vexact *e);
+/* The catalog's curves, with their parameters: helix[a, b, c] (p[0..2]),
+ * twisted_cubic, viviani[a]. */
+int fk_vexact_helix(const double *p, double t, fk_vexact *e);
+int fk_vexact_twisted_cubic(double t, fk_vexact *e);
+int fk_vexact_viviani(double a, double t, fk_vexact *e);
+/* |F - F_exact| (Frobenius), F = the library's frame. */
+double fk_vframe_dist(const fk_frenet *f, const fk_vexact *e);
 
 #endif
