@@ -130,6 +130,11 @@ def case_json():
             fail(f"--json: {r['id']} fails: {v} {r['relation']} {t}, bar {r['bar_pass']}")
         if len({r[k] is None for k in ("seed", "trials", "draws", "digest")}) != 1:
             fail(f"--json: {r['id']}: seed, trials, draws, digest must all be set or all null")
+    # The claims graded against the library's frames report its bars.
+    for need in ("Sec 23.7 helix", "(23.45)", "(23.46)", "Ex 9 (N, B)"):
+        row = [r for r in rows if r.get("id") == need]
+        if row and row[0].get("bar") is None:
+            fail(f"--json: {need}: the library's bar is not reported")
     for need in REQUIRED:
         if need not in ids:
             fail(f"--json: claim {need!r} missing")

@@ -30,90 +30,173 @@ static const fk_curve *curve(const char *name, double *params) {
   return c;
 }
 
+static fk_mat3 exact_matrix(const fk_vexact *e) { return fk_mat3_from_cols(e->T, e->N, e->B); }
+
 /* Section 23.7: the helix's frame closes, F(2 pi) = F(0), although the
- * curve does not (it rises 2 pi c). */
+ * curve does not (it rises 2 pi c). Graded against the closed form
+ * (fk_vexact_helix: T, N, B from alpha', alpha'' by hand, Theorem 7.13) at
+ * both ends, not against the frames' own bars: each end's frame must be
+ * within F_tol of it, so also det F = 1 (a frame with det -1, N = T x B,
+ * is 2 away from it; its gap F(2 pi) - F(0) would still be ~0), and the
+ * gap within the two ends' F_tol plus the closed forms' own gap (sin and
+ * cos at fl(2 pi), ~1e-16). det(F_c + E) = 1 + tr(F_c^T E) + O(E^2), so
+ * |det F - 1| <= sqrt3 |E| <= 2 (F_tol + closed): one tolerance covers the
+ * four measures. The class of the loop, derived for the circular helix
+ * (a = b, the default): F(t) = R_z(t) F(0) (T, N turn about e3 at unit
+ * rate, B = (c sin t, -c cos t, a)/|.| with them), one full turn, whose
+ * lift (cos(t/2) + k sin(t/2)) q(0) ends at -q(0): not null-homotopic. A
+ * sampled frame curve (fk_frames_compute) that says otherwise, or whose
+ * lift is not defined, makes the value NaN. */
 static void sec_23_7_helix(const fk_vctx *ctx, fk_vresult *r) {
-  double p[FK_CURVE_MAX_PARAMS];
+  double p[FK_CURVE_MAX_PARAMS], dist = 0.0, det = 0.0, ftol = 0.0, bar = 0.0, ratio = 0.0;
+  const double ends[2] = {0.0, 2 * FK_PI};
   const fk_curve *c = curve("helix", p);
-  fk_frenet f0, f1;
+  fk_frenet f[2];
+  fk_vexact e[2];
   fk_frames fr;
+  double gap, closed_gap;
+  int i;
   (void)ctx;
-  if (!c || fk_vframe_at(c->alpha, p, 0.0, &f0) || fk_vframe_at(c->alpha, p, 2 * FK_PI, &f1)) {
-    r->error = 1;
-    fk_vnote(r, "the helix's frame could not be computed");
-    return;
+  for (i = 0; i < 2; i++) {
+    if (!c || fk_vframe_at(c->alpha, p, ends[i], &f[i]) || fk_vexact_helix(p, ends[i], &e[i])) {
+      r->error = 1;
+      fk_vnote(r, "the helix's frame could not be computed");
+      return;
+    }
+    dist = fk_vmax(dist, fk_vframe_dist(&f[i], &e[i]));
+    det = fk_vmax(det, fabs(fk_mat3_det(fk_frenet_matrix(&f[i])) - 1.0));
+    ftol = fk_vmax(ftol, e[i].F_tol + e[i].closed);
+    bar = fk_vmax(bar, fk_vframe_error(&f[i]));
+    ratio = fk_vmax(ratio, fk_vframe_dist(&f[i], &e[i]) / (fk_vframe_error(&f[i]) + e[i].closed));
   }
-  r->value = fk_mat3_norm(fk_mat3_sub(fk_frenet_matrix(&f1), fk_frenet_matrix(&f0)));
-  r->tolerance = fk_vframe_error(&f0) + fk_vframe_error(&f1);
-  fk_vjust(r, "the sum of the two frames' error bars (frenet.h, from the jets' "
-              "measured truncation and rounding)");
-  if (fk_frames_compute(c->alpha, p, 0.0, 2 * FK_PI, 1001, 8, &fr, NULL) == FK_OK) {
+  gap = fk_mat3_norm(fk_mat3_sub(fk_frenet_matrix(&f[1]), fk_frenet_matrix(&f[0])));
+  closed_gap = fk_mat3_norm(fk_mat3_sub(exact_matrix(&e[1]), exact_matrix(&e[0])));
+  r->value = fk_vmax(fk_vmax(gap, dist), det);
+  r->tolerance = 2.0 * ftol + closed_gap;
+  fk_vjust(r, "2 (F_tol + closed) + the closed forms' gap %.2g: F_tol = %.2g, the a priori "
+              "error of the order-8 frame (verify.h: |dT| <= 2 r, |dB| <= 4 r sigma, "
+              "r = %g, sigma = 1 on the circular helix), closed = %.2g the closed "
+              "form's rounding; bounds |F(2pi) - F(0)|, |F - F_closed| and |det F - 1|",
+           closed_gap, e[0].F_tol, FK_VACC_D12, e[0].closed);
+  fk_vbar(r, 2.0 * bar, r->tolerance, fk_vmax(ratio, gap / (2.0 * bar + closed_gap)));
+  if (fk_frames_compute(c->alpha, p, 0.0, 2 * FK_PI, 1001, 8, &fr, NULL) != FK_OK) {
+    r->value = NAN;
+    fk_vnote(r, "the helix's sampled frames could not be computed");
+  } else {
     fk_closure cl = fk_frames_closure(&fr);
-    fk_vnote(r, "helix a=%g b=%g c=%g over [0, 2 pi]: point gap z = %.6g (2 pi c); "
-                "sampled frame gap %.3g; quaternion lift %s",
-             p[0], p[1], p[2], cl.point_gap.z, cl.frame_gap,
-             cl.lift_closed ? "closes (null-homotopic loop)" : "ends at -q (not null-homotopic)");
+    if (p[0] == p[1] && (!cl.lift_defined || cl.lift_closed)) r->value = NAN;
+    fk_vnote(r, "helix a=%g b=%g c=%g: |F(2pi) - F(0)| = %.3g, max |F - F_closed| = %.3g, "
+                "max |det F - 1| = %.3g; point gap z = %.6g (2 pi c); sampled frame gap "
+                "%.3g; quaternion lift %s",
+             p[0], p[1], p[2], gap, dist, det, cl.point_gap.z, cl.frame_gap,
+             cl.lift_closed ? "closes (null-homotopic: wrong, one turn)"
+                            : "ends at -q (one turn, not null-homotopic, as derived)");
     fk_frames_free(&fr);
   }
 }
 
-/* (23.45), Exercise 10: from alpha' x alpha'' = (6t^2, -6t, 2) and
- * T ~ (0, 2/(3t), 1): |B - B_inf| = 1/|t| + O(t^-3), |N - N_inf| =
- * (sqrt(13)/3)/|t| + O(t^-2), so |t| |B - B_inf| -> 1 and
- * |t| |N - N_inf| -> sqrt(13)/3 (derived here; the limits themselves are
- * the catalog's limit_frame). Measured at t = +-10^6 by fk_limit_table. */
+/* (23.45), Exercise 10, with the chapter's limits N_inf = (0, -1, 0),
+ * B_inf = (1, 0, 0) (as printed, not the catalog's limit_frame). Derived
+ * (series in 1/t of the closed forms T ~ (1, 2t, 3t^2), B ~ (6t^2, -6t, 2),
+ * by sympy): |t| |B - B_inf| = 1 - (23/72) t^-2 + O(t^-4) and |t| |N -
+ * N_inf| = sqrt(13)/3 - (73 sqrt(13)/936) t^-2 + O(t^-4): the distances
+ * fall as 1/|t| with those constants, and at |t| = 1e6 the next term is
+ * <= 0.33/t^2 = 3.3e-13. closed_dist gives those distances in double, for
+ * the bars' honesty.
+ * The numerical error, by its own analysis (the norm model of verify.h
+ * does not apply: the components differ by 12 orders). Each component of
+ * alpha^(m) is a monomial of degree <= 3, which order-8 differences
+ * reproduce without truncation; what is left is rounding, at most
+ * ||w_m||_1 3u |t|^n / h^m, relative to n!/(n-m)! |t|^(n-m): with the step a
+ * balanced one, h = 0.056 L, L = |t|/2 (fk_diff_scale of the cubic at large
+ * t), within a factor 2 (h >= 0.014 |t|), the worst (m = n = 3) is
+ * 9.25 x 3u / (0.014^3 x 6) = 1.9e-10 and the rest <= 6e-12 (alpha''_x = 0
+ * has absolute error 1e-11/|t|, 5e-12 relative once multiplied into c_y).
+ * B - B_inf is dominated by B_y = c_y/|c| ~ -1/t: relative error <= that
+ * of c_y (7e-12) and of |c| (3 x 7e-12, c_x cancels 12t^2 - 6t^2), and N
+ * adds T_y's and a cancellation factor <= 3: |d - d_exact| / d <= 2e-10;
+ * DIST_REL = 1e-9 leaves a factor 5. The library's bars on these are norm
+ * bars (|dN| <= |dT| + |dB|, frenet.h), which from derivatives accurate to
+ * FK_VACC_D12 componentwise are at most 2 r + 12 r (|ec| <= 36 r t^2,
+ * |c| = 6t^2): 14 r, not relative to the 1e-6 distances. */
+#define NEXT_ORDER 0.33
+#define DIST_REL 1e-9
+static double closed_dist(double t, int which_b) {
+  fk_vexact e;
+  const fk_vec3 N_inf = fk_vec3_make(0, -1, 0), B_inf = fk_vec3_make(1, 0, 0);
+  if (fk_vexact_twisted_cubic(t, &e)) return NAN;
+  return which_b ? fk_vec3_dist(e.B, B_inf) : fk_vec3_dist(e.N, N_inf);
+}
+
 static void eq_23_45(const fk_vctx *ctx, fk_vresult *r) {
   double p[FK_CURVE_MAX_PARAMS];
   const fk_curve *c = curve("twisted_cubic", p);
   const double t[2] = {-LIMIT_T, LIMIT_T}, cN = sqrt(13.0) / 3.0;
+  const fk_vec3 N_inf = fk_vec3_make(0, -1, 0), B_inf = fk_vec3_make(1, 0, 0);
   fk_limit_row rows[2];
-  double worst = 0.0, tol = 0.0;
+  double worst = 0.0, bar = 0.0, ratio = 0.0;
   int i;
   (void)ctx;
-  if (!c || fk_limit_table(c->alpha, p, 8, fk_mat3_col(c->limit_frame, 1),
-                           fk_mat3_col(c->limit_frame, 2), t, 2, rows) != FK_OK ||
+  if (!c || fk_limit_table(c->alpha, p, 8, N_inf, B_inf, t, 2, rows) != FK_OK ||
       rows[0].degenerate || rows[1].degenerate) {
     r->error = 1;
     fk_vnote(r, "fk_limit_table failed");
     return;
   }
   for (i = 0; i < 2; i++) {
+    double eN = closed_dist(t[i], 0), eB = closed_dist(t[i], 1);
     worst = fk_vmax(worst, fabs(LIMIT_T * rows[i].dN - cN));
     worst = fk_vmax(worst, fabs(LIMIT_T * rows[i].dB - 1.0));
-    tol = fk_vmax(tol, LIMIT_T * fk_vmax(rows[i].dN_error, rows[i].dB_error));
+    bar = fk_vmax(bar, LIMIT_T * fk_vmax(rows[i].dN_error, rows[i].dB_error));
+    /* the closed distances are good to ~4 eps relative */
+    ratio = fk_vmax(ratio, fabs(rows[i].dN - eN) / (rows[i].dN_error + 4 * FK_VEPS * eN));
+    ratio = fk_vmax(ratio, fabs(rows[i].dB - eB) / (rows[i].dB_error + 4 * FK_VEPS * eB));
   }
   r->value = worst;
-  r->tolerance = tol + 1.0 / LIMIT_T;
-  fk_vjust(r, "|t| x the frame's error bar at |t| = 1e6 (fk_limit_table) + "
-              "1/|t| for the next-order term (measured ~0.3/t^2 at |t| >= 10)");
-  fk_vnote(r, "t = -1e6: |N - N_inf| = %.6g, |B - B_inf| = %.6g; t = 1e6: %.6g, %.6g "
-              "(limits N -> (0,-1,0), B -> (1,0,0))",
-           rows[0].dN, rows[0].dB, rows[1].dN, rows[1].dB);
+  r->tolerance = NEXT_ORDER / (LIMIT_T * LIMIT_T) + DIST_REL * cN;
+  fk_vjust(r, "0.33/t^2 + 1e-9 sqrt(13)/3 at |t| = 1e6: the next-order term of "
+              "the series (derived, 23/72 and 73 sqrt13/936) and the distances' "
+              "rounding-only error, <= 2e-10 relative (the cubic has no truncation "
+              "at order 8; derived in the check), x 5");
+  fk_vbar(r, bar, LIMIT_T * 2.0 * 14.0 * FK_VACC_D12, ratio);
+  fk_vnote(r, "t = -1e6: |N - N_inf| = %.6g, |B - B_inf| = %.6g; t = 1e6: %.6g, %.6g; "
+              "bar limit |t| x 2 x 14 r: the norm bars from derivatives accurate "
+              "to r = %g, doubled",
+           rows[0].dN, rows[0].dB, rows[1].dN, rows[1].dB, FK_VACC_D12);
 }
 
 /* Exercise 10 / section 23.7: adjoining F_inf makes t -> F(t), t in R, a
- * closed curve in SO(3). fk_limit_loop_lift follows it at t = tan s; the
- * check is that the sampling resolves it (the sign-continuous lift is
- * only meaningful when consecutive rotations are well within pi/2), and
- * the note reports its homotopy class. */
+ * closed curve in SO(3). Its class, derived: with S = diag(1, -1, 1),
+ * T(-t) = S T(t) and B(-t) = S B(t) (the closed forms), so N(-t) =
+ * S B x S T = det(S) S (B x T) = -S N(t) and F(-t) = S F(t) S = R[j] F(t)
+ * R[j] (S = -R[j], R[j] the half turn about e2). F(0) = I has the lift 1,
+ * so by continuity the lift on t <= 0 is q(-t) = j q(t) j^-1. F_inf, the
+ * half turn about (1, 0, 1)/sqrt2, has the lift q(+inf) = +-(i + k)/sqrt2,
+ * and j (i + k) j^-1 = -(i + k): q(-inf) = -q(+inf). The lift from -inf to
+ * +inf ends at minus its start: the loop is NOT null-homotopic (a single
+ * turn's class). The check is the library's verdict against that, with the
+ * loop resolved (steps well inside the pi/2 where the nearer-sign lift is
+ * unambiguous). */
+#define LOOP_MAX_STEP (FK_PI / 4)
 static void ex_10(const fk_vctx *ctx, fk_vresult *r) {
+  static const fk_mat3 F_inf = {{{0, 0, 1}, {0, -1, 0}, {1, 0, 0}}}; /* section 23.7 */
   double p[FK_CURVE_MAX_PARAMS], gap = NAN;
   const fk_curve *c = curve("twisted_cubic", p);
-  int closed = 0;
+  int closed = -1;
   (void)ctx;
-  if (!c || fk_limit_loop_lift(c->alpha, p, 8, c->limit_frame, LOOP_SAMPLES, &closed, &gap) !=
-                FK_OK) {
+  if (!c || fk_limit_loop_lift(c->alpha, p, 8, F_inf, LOOP_SAMPLES, &closed, &gap) != FK_OK) {
     r->error = 1;
     fk_vnote(r, "fk_limit_loop_lift failed");
     return;
   }
-  r->value = gap;
-  r->tolerance = 0.1;
-  fk_vjust(r, "0.1 rad: the lift picks the nearer of +-q, which is unambiguous "
-              "while each step is < pi/2 (1.57 rad); 0.1 keeps a factor 15");
-  fk_vnote(r, "%d samples; the loop's quaternion lift %s", LOOP_SAMPLES,
-           closed ? "closes: the loop is null-homotopic in SO(3)"
-                  : "ends at -q: the loop is not null-homotopic in SO(3)");
+  r->value = (closed != 0) + !(gap < LOOP_MAX_STEP);
+  r->tolerance = 0;
+  fk_vjust(r, "0 (exact): value = [the lift closes, against the derived class: it "
+              "ends at -q] + [a step >= pi/4 rad, too coarse for the lift]");
+  fk_vnote(r, "%d samples, largest step %.3g rad; the loop's quaternion lift %s",
+           LOOP_SAMPLES, gap,
+           closed ? "closes: null-homotopic (the derivation says it is not)"
+                  : "ends at -q: not null-homotopic in SO(3), as derived");
 }
 
 /* Viviani's curve a = 1: alpha' = (-sin t, cos t, cos(t/2)), |alpha'|^2 =
@@ -137,38 +220,47 @@ static fk_vec3 viviani_B(double t) {
 
 static double viviani_t(int i) { return 4.0 * FK_PI * (double)i / VIVIANI_SAMPLES; }
 
+/* The rounding of viviani_T: sqrt, cos, sin, a division, ~5 roundings. */
+#define VIVIANI_T_ROUNDING (8 * FK_VEPS)
+
+/* (23.46) against the library's frames at VIVIANI_SAMPLES points: value
+ * = max |T - T_(23.46)|, graded by the a priori accuracy of the order-8
+ * frame (verify.h), not by the frame's bar; the bar is reported and tested
+ * on its own (honest: the error never exceeds it; informative: below the
+ * tolerance). */
 static void eq_23_46(const fk_vctx *ctx, fk_vresult *r) {
-  double p[FK_CURVE_MAX_PARAMS], worst = 0.0, err = 0.0, printed = 0.0;
-  double bar_lo = INFINITY, bar_hi = 0.0;
+  double p[FK_CURVE_MAX_PARAMS], err = 0.0, printed = 0.0, tol = INFINITY;
+  double bar = 0.0, ratio = 0.0;
   const fk_curve *c = curve("viviani", p);
   int i;
   (void)ctx;
   p[0] = 1.0;
   for (i = 0; i < VIVIANI_SAMPLES && c; i++) {
-    double t = viviani_t(i), d, bar;
+    double t = viviani_t(i), d;
     fk_frenet f;
-    if (fk_vframe_at(c->alpha, p, t, &f)) {
+    fk_vexact e;
+    if (fk_vframe_at(c->alpha, p, t, &f) || fk_vexact_viviani(1.0, t, &e)) {
       r->error = 1;
       fk_vnote(r, "Viviani's frame failed at t = %.17g", t);
       return;
     }
     d = fk_vec3_dist(f.T, viviani_T(t, -1.0));
-    bar = f.T_error + 8 * FK_VEPS;
-    worst = fk_vmax(worst, d / bar);
     err = fk_vmax(err, d);
+    tol = fmin(tol, e.T_tol + VIVIANI_T_ROUNDING);
+    bar = fk_vmax(bar, f.T_error);
+    ratio = fk_vmax(ratio, d / (f.T_error + VIVIANI_T_ROUNDING));
     printed = fk_vmax(printed, fk_vec3_dist(f.T, viviani_T(t, 1.0)));
-    bar_lo = fmin(bar_lo, bar);
-    bar_hi = fmax(bar_hi, bar);
   }
-  r->value = worst;
-  r->tolerance = 1.0;
-  fk_vjust(r, "value = max over %d samples of |T - T_closed| / bar, bar = the "
-              "frame's T_error (frenet.h, |dT| <= 2|e1|/v) + 8 eps for the "
-              "closed form (sqrt, cos, sin, a division: ~5 roundings)",
-           VIVIANI_SAMPLES);
-  fk_vnote(r, "max |T - T_closed| = %.3g (bars %.2g..%.2g); closed form with "
-              "-sin t, the derivative of 1 + cos t: with the chapter's printed "
-              "+sin t the error would be %.3g", err, bar_lo, bar_hi, printed);
+  if (!c) r->error = 1;
+  r->value = err;
+  r->tolerance = tol;
+  fk_vjust(r, "2 r + 8 eps: the order-8 frame's |dT| <= 2 |e1|/v <= 2 r, r = %g the "
+              "relative accuracy of alpha' at a balanced step (verify.h), and 8 eps "
+              "for (23.46) itself (sqrt, cos, sin, a division: ~5 roundings)",
+           FK_VACC_D12);
+  fk_vbar(r, bar, tol, ratio);
+  fk_vnote(r, "%d samples; closed form with -sin t, the derivative of 1 + cos t: with "
+              "the chapter's printed +sin t the error would be %.3g", VIVIANI_SAMPLES, printed);
 }
 
 /* The best-fit circle of n points (algebraic least squares
@@ -206,18 +298,23 @@ static double circle_spread(const double *x, const double *y, int n, double *cx,
  * projection of the closed form, sqrt2/sqrt(3 + cos t) (-sin t, cos t), runs
  * from (0, 1/sqrt2) at t = 0 to (0, -1) at t = pi: close to a circle about
  * (0, -0.15), so the test is the radial spread of the best-fit circle,
- * measured on the numerical frames (and, in the note, on the closed form). */
+ * measured on the numerical frames. Those must be the curve (23.46): a
+ * sample further from it than the a priori 2 r + 8 eps (see (23.46))
+ * makes the value NaN, so a wrong T that happens not to be a circle
+ * cannot pass. */
 static void ex_9(const fk_vctx *ctx, fk_vresult *r) {
   double p[FK_CURVE_MAX_PARAMS], x[VIVIANI_SAMPLES], y[VIVIANI_SAMPLES];
   double xc[VIVIANI_SAMPLES], yc[VIVIANI_SAMPLES], cx, cy, rad, cx2, cy2, rad2, closed;
+  double off = 0.0, tol = INFINITY, bar = 0.0;
   const fk_curve *c = curve("viviani", p);
   int i;
   (void)ctx;
   p[0] = 1.0;
   for (i = 0; i < VIVIANI_SAMPLES && c; i++) {
     fk_frenet f;
+    fk_vexact e;
     fk_vec3 T = viviani_T(viviani_t(i), -1.0);
-    if (fk_vframe_at(c->alpha, p, viviani_t(i), &f)) {
+    if (fk_vframe_at(c->alpha, p, viviani_t(i), &f) || fk_vexact_viviani(1.0, viviani_t(i), &e)) {
       r->error = 1;
       return;
     }
@@ -225,47 +322,71 @@ static void ex_9(const fk_vctx *ctx, fk_vresult *r) {
     y[i] = f.T.y;
     xc[i] = T.x;
     yc[i] = T.y;
+    off = fk_vmax(off, hypot(f.T.x - T.x, f.T.y - T.y));
+    tol = fmin(tol, e.T_tol + VIVIANI_T_ROUNDING);
+    bar = fk_vmax(bar, f.T_error);
   }
+  if (!c) r->error = 1;
   r->value = circle_spread(x, y, VIVIANI_SAMPLES, &cx, &cy, &rad);
+  if (!(off <= tol)) r->value = NAN;
   closed = circle_spread(xc, yc, VIVIANI_SAMPLES, &cx2, &cy2, &rad2);
   r->tolerance = 1e-3;
   r->rel = FK_VREL_GE;
   fk_vjust(r, "must EXCEED 1e-3: for a circle the spread would be the frames' "
-              "error (~1e-12, the T bars of (23.46)) plus the fit's rounding "
-              "(~1e-15 for unit-size points): 1e-3 is nine orders above that");
+              "error (<= 2 r = %.1g a priori, verify.h) plus the fit's rounding "
+              "(~1e-15 for unit-size points): 1e-3 is six orders above that; the "
+              "points must be (23.46)'s to 2 r + 8 eps", 2 * FK_VACC_D12);
   fk_vnote(r, "best-fit circle centre (%.3g, %.3g), radius %.6g; the closed form's "
-              "projection gives spread %.6g", cx, cy, rad, closed);
+              "projection gives spread %.6g; max |T_xy - (23.46)_xy| = %.3g (<= %.2g "
+              "required); the library's T bars up to %.2g",
+           cx, cy, rad, closed, off, tol, bar);
 }
 
-/* Exercise 9, N and B: the closed forms above against the frames. */
+/* Exercise 9, N and B: the closed forms above against the frames, each
+ * graded by its a priori accuracy (verify.h: |dB| <= 4 r sigma, |dN| <=
+ * 2 r + 4 r sigma, sigma = |alpha'| |alpha''| / |c| <= 1.02 on Viviani's
+ * curve) plus the closed forms' rounding (16 eps: a normalisation and a
+ * cross product after ~8 roundings). The bound differs from sample to
+ * sample (sigma), so the value is the worst ratio error / bound. */
+#define VIVIANI_NB_ROUNDING (16 * FK_VEPS)
 static void ex_9_nb(const fk_vctx *ctx, fk_vresult *r) {
-  double p[FK_CURVE_MAX_PARAMS], worst = 0.0, err = 0.0;
+  double p[FK_CURVE_MAX_PARAMS], worst = 0.0, err = 0.0, bar = 0.0, ratio = 0.0;
+  double tlo = INFINITY, thi = 0.0;
   const fk_curve *c = curve("viviani", p);
   int i;
   (void)ctx;
   p[0] = 1.0;
   for (i = 0; i < VIVIANI_SAMPLES && c; i++) {
-    double t = viviani_t(i), dB, dN;
+    double t = viviani_t(i), dB, dN, tB, tN;
     fk_frenet f;
+    fk_vexact e;
     fk_vec3 B = viviani_B(t), N = fk_vec3_cross(B, viviani_T(t, -1.0));
-    if (fk_vframe_at(c->alpha, p, t, &f)) {
+    if (fk_vframe_at(c->alpha, p, t, &f) || fk_vexact_viviani(1.0, t, &e)) {
       r->error = 1;
       return;
     }
     dB = fk_vec3_dist(f.B, B);
     dN = fk_vec3_dist(f.N, N);
-    worst = fk_vmax(worst, dB / (f.B_error + 16 * FK_VEPS));
-    worst = fk_vmax(worst, dN / (f.N_error + 16 * FK_VEPS));
+    tB = e.B_tol + VIVIANI_NB_ROUNDING;
+    tN = e.N_tol + VIVIANI_NB_ROUNDING;
+    worst = fk_vmax(worst, fk_vmax(dB / tB, dN / tN));
     err = fk_vmax(err, fk_vmax(dB, dN));
+    tlo = fmin(tlo, tB);
+    thi = fmax(thi, tN);
+    bar = fk_vmax(bar, fk_vmax(f.B_error / tB, f.N_error / tN));
+    ratio = fk_vmax(ratio, fk_vmax(dB / (f.B_error + VIVIANI_NB_ROUNDING),
+                                   dN / (f.N_error + VIVIANI_NB_ROUNDING)));
   }
+  if (!c) r->error = 1;
   r->value = worst;
   r->tolerance = 1.0;
-  fk_vjust(r, "value = max over %d samples of |B - B_closed| / bar and "
-              "|N - N_closed| / bar, bar = the frame's B_error or N_error "
-              "(frenet.h) + 16 eps for the closed forms (a normalisation and a "
-              "cross product after ~8 roundings)", VIVIANI_SAMPLES);
+  fk_vjust(r, "value = max over %d samples of |B - B_closed| / (4 r sigma + 16 eps) and "
+              "|N - N_closed| / (2 r + 4 r sigma + 16 eps), r = %g (verify.h): the a "
+              "priori accuracy of the order-8 frame, not its bar", VIVIANI_SAMPLES,
+           FK_VACC_D12);
+  fk_vbar(r, bar, 1.0, ratio);
   fk_vnote(r, "B = ((3/2) sin s - sin^3 s, -cos^3 s, 1)/|.|, s = t/2, N = B x T; "
-              "max error %.3g", err);
+              "max error %.3g, bounds %.2g..%.2g; bar in units of the bound", err, tlo, thi);
 }
 
 /* ---- Lemma 23.19: rotations of R^4 ------------------------------------ */
