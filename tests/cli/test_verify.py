@@ -131,7 +131,8 @@ def case_json():
         if len({r[k] is None for k in ("seed", "trials", "draws", "digest")}) != 1:
             fail(f"--json: {r['id']}: seed, trials, draws, digest must all be set or all null")
     # The claims graded against the library's frames report its bars.
-    for need in ("Sec 23.7 helix", "(23.45)", "(23.46)", "Ex 9 (N, B)"):
+    for need in ("Sec 23.7 helix", "(23.45)", "(23.46)", "Ex 9 (N, B)", "Ex 11 (helix)",
+                 "Ex 11 (twisted cubic)", "Ex 11 (Viviani)"):
         row = [r for r in rows if r.get("id") == need]
         if row and row[0].get("bar") is None:
             fail(f"--json: {need}: the library's bar is not reported")

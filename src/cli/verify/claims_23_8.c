@@ -2,6 +2,7 @@
  * 1-8, 11, 12 (9 and 10 are with section 23.7's curves). */
 #include <complex.h>
 #include <math.h>
+#include <string.h>
 
 #include "frenetkit/curve.h"
 #include "frenetkit/euler.h"
@@ -337,22 +338,53 @@ static void ex_8_if(const fk_vctx *ctx, fk_vresult *r) {
 }
 
 /* Ex 11: gamma' = gamma A[x], gamma = F = [T N B], from the frame curve
- * itself: F'(t) by the 4th-order central difference of frames F(t +- h),
- * F(t +- 2h) (each fk_frenet at its own point), against F A[x].
+ * itself: F'(t) by the 4th-order central difference D4 of the library's
+ * frames F(t +- h), F(t +- 2h) (each fk_frenet at its own point), against
+ * F A[x] with the library's kappa, tau, v.
  * Derivation: with T' = v kappa N, N' = -v kappa T + v tau B, B' = -v tau N
  * (Theorem 7.13; frenetkit's tau = (c . alpha''')/|c|^2, positive on a
  * right-handed helix), F A[x] e_j = F (x x e_j) gives x = (tau, 0, kappa) v.
  * The exercise prints (-tau, 0, kappa) v, which matches the opposite sign
  * convention for torsion; the check uses the derivation's sign and reports
- * the printed one's residual. */
+ * the printed one's residual.
+ * The tolerance, per point, a priori (closed forms and verify.h's accuracy
+ * model; the library's bars are only reported):
+ *   truncation of D4, h^4/30 |F^(5)|: <= 2 |D4 - D6| applied to the CLOSED
+ *     -form frames (D6 errs by h^6/140 |F^(7)|, at most half of D4's while
+ *     h times the frame's angular speed is <= 1: 0.01, 0.0036, 0.02 here;
+ *     on closed forms the differences' rounding is ~1e-13);
+ *   rounding of D4: (sum |w4| = 1.5) max F_tol / h, F_tol the a priori
+ *     error of each frame;
+ *   F A[x]: |dF A[x]| <= F_tol |x| and |F A[dx]| = sqrt2 |dx|, |dx| <=
+ *     v (dkappa + dtau) + (kappa + |tau|) dv from the a priori bounds. */
+static fk_mat3 frame_of(const fk_vexact *e) { return fk_mat3_from_cols(e->T, e->N, e->B); }
+
+static int exact_at(const char *name, const double *p, double t, fk_vexact *e) {
+  if (!strcmp(name, "helix")) return fk_vexact_helix(p, t, e);
+  if (!strcmp(name, "twisted_cubic")) return fk_vexact_twisted_cubic(t, e);
+  if (!strcmp(name, "viviani")) return fk_vexact_viviani(p[0], t, e);
+  return -1;
+}
+
 static double ex11_residual(const fk_frenet *f, const fk_mat3 *D, double tau_sign) {
   fk_vec3 x = fk_vec3_scale(fk_vec3_make(tau_sign * f->torsion, 0.0, f->curvature), f->speed);
   return fk_mat3_norm(fk_mat3_sub(*D, fk_mat3_mul(fk_frenet_matrix(f), fk_so3_skew(x))));
 }
 
+/* sum_j w[j] M_j / h over the 7 nodes t + (j - 3) h */
+static fk_mat3 difference(const double w[7], const fk_mat3 M[7], double h) {
+  fk_mat3 D = fk_mat3_scale(fk_mat3_identity(), 0.0);
+  int j;
+  for (j = 0; j < 7; j++) D = fk_mat3_add(D, fk_mat3_scale(M[j], w[j] / h));
+  return D;
+}
+
 static void ex_11_curve(const char *name, double t0, double t1, double h, fk_vresult *r) {
+  static const double w4[7] = {0, 1.0 / 12, -8.0 / 12, 0, 8.0 / 12, -1.0 / 12, 0};
+  static const double w6[7] = {-1.0 / 60, 9.0 / 60, -45.0 / 60, 0, 45.0 / 60, -9.0 / 60, 1.0 / 60};
   const fk_curve *c = fk_catalog_find(name);
-  double p[FK_CURVE_MAX_PARAMS], worst = 0.0, err = 0.0, printed = 0.0;
+  double p[FK_CURVE_MAX_PARAMS], worst = 0.0, err = 0.0, printed = 0.0, bar = 0.0, ratio = 0.0;
+  double blo = INFINITY, bhi = 0.0;
   int i, j;
   if (!c) {
     r->error = 1;
@@ -361,51 +393,58 @@ static void ex_11_curve(const char *name, double t0, double t1, double h, fk_vre
   fk_curve_default_params(c, p);
   for (i = 0; i < EX11_SAMPLES; i++) {
     double t = t0 + (t1 - t0) * ((double)i + 0.5) / EX11_SAMPLES;
-    static const double w4[5] = {1.0 / 12, -8.0 / 12, 0, 8.0 / 12, -1.0 / 12};
-    static const double w2[5] = {0, -0.5, 0, 0.5, 0};
-    fk_frenet f[5];
-    fk_mat3 D4, D2;
-    double eF = 0.0, ex, bound, res;
-    for (j = 0; j < 5; j++) {
-      if (fk_vframe_at(c->alpha, p, t + (j - 2) * h, &f[j])) {
+    fk_frenet f[7];
+    fk_vexact e[7];
+    fk_mat3 F[7], Fc[7], D4;
+    double eF = 0.0, Ftol = 0.0, trunc, dx, ex, budget, barbound, res, xn;
+    for (j = 0; j < 7; j++) {
+      if (exact_at(name, p, t + (j - 3) * h, &e[j])) {
         r->error = 1;
-        fk_vnote(r, "%s: no frame at t = %.17g", name, t + (j - 2) * h);
+        fk_vnote(r, "%s: no closed-form frame at t = %.17g", name, t + (j - 3) * h);
         return;
       }
+      Fc[j] = F[j] = frame_of(&e[j]);
+      if (j == 0 || j == 6) continue; /* D4 takes the library's frames, j = 1..5 */
+      if (fk_vframe_at(c->alpha, p, t + (j - 3) * h, &f[j])) {
+        r->error = 1;
+        fk_vnote(r, "%s: no frame at t = %.17g", name, t + (j - 3) * h);
+        return;
+      }
+      F[j] = fk_frenet_matrix(&f[j]);
       eF = fk_vmax(eF, fk_vframe_error(&f[j]));
+      Ftol = fk_vmax(Ftol, e[j].F_tol + e[j].closed);
     }
-    D4 = D2 = fk_mat3_scale(fk_mat3_identity(), 0.0);
-    for (j = 0; j < 5; j++) {
-      D4 = fk_mat3_add(D4, fk_mat3_scale(fk_frenet_matrix(&f[j]), w4[j] / h));
-      D2 = fk_mat3_add(D2, fk_mat3_scale(fk_frenet_matrix(&f[j]), w2[j] / h));
-    }
-    /* the error budget of F' = D4 and of F A[x]:
-     *   rounding of D4: (sum |w4|) eF / h = 1.5 eF / h;
-     *   truncation of D4: h^4/30 |F^(5)| <= |D4 - D2| (the 2nd-order
-     *   difference's error, h^2/6 |F'''|, dominates it by 5 h^-2 |F'''| /
-     *   |F^(5)|, large at these steps), plus D2's rounding eF / h;
-     *   F A[x]: |A[x]| <= sqrt2 |x| times eF, plus F times the error of x,
-     *   v (kappa_err + tau_err) + (kappa + |tau|) speed_err. */
-    ex = f[2].speed * (f[2].curvature_error + f[2].torsion_error) +
-         (f[2].curvature + fabs(f[2].torsion)) * f[2].speed_error;
-    bound = 2.5 * eF / h + fk_mat3_norm(fk_mat3_sub(D4, D2)) +
-            sqrt(2.0) * f[2].speed * hypot(f[2].curvature, f[2].torsion) * eF +
-            sqrt(2.0) * ex;
-    res = ex11_residual(&f[2], &D4, 1.0);
-    worst = fk_vmax(worst, res / bound);
+    D4 = difference(w4, F, h);
+    trunc = 2.0 * fk_mat3_norm(fk_mat3_sub(difference(w4, Fc, h), difference(w6, Fc, h)));
+    xn = e[3].speed * hypot(e[3].curvature, e[3].torsion);
+    dx = e[3].speed * (e[3].curvature_tol + e[3].torsion_tol) +
+         (e[3].curvature + fabs(e[3].torsion)) * e[3].speed_tol;
+    budget = trunc + 1.5 * Ftol / h + Ftol * xn + sqrt(2.0) * dx;
+    /* the same budget from the library's own bars (reported, tested apart) */
+    ex = f[3].speed * (f[3].curvature_error + f[3].torsion_error) +
+         (f[3].curvature + fabs(f[3].torsion)) * f[3].speed_error;
+    barbound = 1.5 * eF / h + eF * xn + sqrt(2.0) * ex;
+    res = ex11_residual(&f[3], &D4, 1.0);
+    worst = fk_vmax(worst, res / budget);
     err = fk_vmax(err, res);
-    printed = fk_vmax(printed, ex11_residual(&f[2], &D4, -1.0));
+    bar = fk_vmax(bar, barbound / budget);
+    ratio = fk_vmax(ratio, res / (barbound + trunc));
+    blo = fmin(blo, budget);
+    bhi = fmax(bhi, budget);
+    printed = fk_vmax(printed, ex11_residual(&f[3], &D4, -1.0));
   }
   r->value = worst;
   r->tolerance = 1.0;
-  fk_vjust(r, "value = max over %d points of |D4 F - F A[x]| / bound, bound = "
-              "rounding 2.5 eF/h (eF = the frames' bars, h = %g) + truncation "
-              "|D4 - D2| (the 2nd-order difference's error dominates the "
-              "4th's) + |A[x]| eF + sqrt2 |x error| (kappa, tau, v bars)",
-           EX11_SAMPLES, h);
-  fk_vnote(r, "%s on [%g, %g]: max |F' - F A[x]| = %.3g with x = (tau, 0, kappa) v; "
-              "with the printed (-tau, 0, kappa) v: %.3g",
-           name, t0, t1, err, printed);
+  fk_vjust(r, "value = max over %d points of |D4 F - F A[x]| / budget, budget (a "
+              "priori, h = %g) = D4's truncation 2 |D4 - D6| on the closed-form frames "
+              "+ D4's rounding 1.5 F_tol/h + F_tol |x| + sqrt2 |dx|, F_tol and dx from "
+              "the accuracy model of verify.h (r = %g, r3 = %g)",
+           EX11_SAMPLES, h, FK_VACC_D12, FK_VACC_D3);
+  fk_vbar(r, bar, 1.0, ratio);
+  fk_vnote(r, "%s on [%g, %g]: max |F' - F A[x]| = %.3g with x = (tau, 0, kappa) v "
+              "(budgets %.2g..%.2g); with the printed (-tau, 0, kappa) v: %.3g; bar = the "
+              "budget from the library's bars, in units of the budget",
+           name, t0, t1, err, blo, bhi, printed);
 }
 
 static void ex_11_helix(const fk_vctx *ctx, fk_vresult *r) {
