@@ -229,8 +229,12 @@ static void eq_23_38(const fk_vctx *ctx, fk_vresult *r) {
  * sin^2 t <= 1, i.e. max(a, b) <= 1. Random a, b in (0, 1] and the
  * catalog's defaults (0.9, 0.27). Value: the end gap, and the ball excess
  * max |alpha| / pi - 1 where positive (fk_rotcurve_check_ball's max norm);
- * "open" or outside the ball counts as NaN. The note gives the homotopy
- * class (inside the ball the loop alpha shrinks to 0: null-homotopic). */
+ * "open", outside the ball, or a lift that does not close counts as NaN.
+ * The class, derived: the lift is (23.34)/(23.36), q(t) = cos(|alpha|/2) +
+ * sin(|alpha|/2) alpha/|alpha|, a continuous function of alpha on the whole
+ * closed ball (the identification of antipodes happens in SO(3), not in
+ * H), so for the 2 pi-periodic alpha it is 2 pi-periodic: the lift closes
+ * and every such loop is null-homotopic. */
 static void eq_23_39(const fk_vctx *ctx, fk_vresult *r) {
   fk_vrng g;
   size_t k;
@@ -253,7 +257,7 @@ static void eq_23_39(const fk_vctx *ctx, fk_vresult *r) {
     if (!fk_rotcurve_lift_closed(&c)) lift_open++;
     fk_rotcurve_free(&c);
   }
-  r->value = bad ? NAN : fk_vmax(gap, excess);
+  r->value = (bad || lift_open) ? NAN : fk_vmax(gap, excess);
   r->tolerance = CLOSED_TOL;
   fk_vjust(r, "16 eps: CLOSED_TOL (the ends alpha(+-pi) differ by 2 pi b "
               "sin(fl(pi)) ~ 3.5 eps, halved through expA, plus 2 eps per "
@@ -261,7 +265,7 @@ static void eq_23_39(const fk_vctx *ctx, fk_vresult *r) {
               "max(a, b) < 1 (FK_BALL_REL_TOL = 8 eps would cover a = 1)");
   fk_vnote(r, "%zu random (a, b) in (0, 1]^2 + the defaults (0.9, 0.27): end gap "
               "%.3g, max |alpha|/pi - 1 above 0: %.3g; lifts that end at -q: %d "
-              "(0: null-homotopic loops)",
+              "(must be 0: null-homotopic loops, derived)",
            ctx->trials, gap, excess, lift_open);
 }
 
@@ -307,9 +311,9 @@ static void fig_23_6_ends(const fk_vctx *ctx, fk_vresult *r) {
  * = 1/17, are uniformly close. Derivation of the exact distance: alpha[a](t)
  * and alpha[a'](t) lie on one ray from the origin, so the two rotations
  * share an axis and differ by the angle pi/17; their quaternions differ by
- * 2 sin(pi/68) (up to sign) at every t. Value: the measured sup over t and
- * the 17 pairs, against that (the bound is linear in the step, so the
- * family is continuous, indeed Lipschitz in a). */
+ * 2 sin(pi/68) (up to sign) at every t. Value: how far the measured
+ * distance, over t and the 17 pairs, is from that, either way (it is linear
+ * in the step, so the family is continuous, indeed Lipschitz in a). */
 static void fig_23_6_continuity(const fk_vctx *ctx, fk_vresult *r) {
   fk_rotcurve prev, cur;
   double sup = 0.0, inf = INFINITY, exact = 2.0 * sin(FK_PI / 68.0);
@@ -335,23 +339,30 @@ static void fig_23_6_continuity(const fk_vctx *ctx, fk_vresult *r) {
     prev = cur;
   }
   fk_rotcurve_free(&prev);
-  r->value = sup;
-  r->tolerance = exact + 16 * FK_VEPS;
-  fk_vjust(r, "2 sin(pi/68) + 16 eps: the exact distance derived in the check "
-              "(common axis, angle difference pi/17), plus 2 x 2 eps per "
-              "component of the two quaternions and the differencing, doubled");
+  r->value = fk_vmax(sup - exact, exact - inf);
+  r->tolerance = 16 * FK_VEPS;
+  fk_vjust(r, "16 eps from the exact distance 2 sin(pi/68) derived in the check "
+              "(common axis, angle difference pi/17), both ways (the sup for "
+              "continuity, the inf so that equal members cannot pass): 2 x 2 eps "
+              "per component of the two quaternions and the differencing, doubled");
   fk_vnote(r, "%d pairs, %d samples: sup over t of the distance up to sign %.17g, "
               "inf %.17g, exact 2 sin(pi/68) = %.17g",
            HOMOTOPY_STEPS, ROT_SAMPLES, sup, inf, exact);
 }
 
 /* Figure 23.6, the homotopy class is constant along the family: every
- * gamma[1 - n/17] over [0, 2 pi] is closed and its lift closes, like
- * gamma[0]'s (so gamma[1], two turns, is null-homotopic). Value: the
- * number of members that are open, whose lift disagrees with gamma[0]'s,
- * or are too coarsely sampled for the lift; exact, tolerance 0. */
+ * gamma[1 - n/17] over [0, 2 pi] is closed and its lift closes. The known
+ * answer, derived (not taken from the library's verdict on gamma[0]): the
+ * lift of gamma[a] is (23.34) of pi a (0, cos t, sin t), q(t) = cos(pi a/2)
+ * + sin(pi a/2) (j cos t + k sin t), continuous in t and 2 pi-periodic:
+ * q(2 pi) = q(0) for every a (gamma[1]: q = j cos t + k sin t, two turns;
+ * gamma[0]: q = 1). So every member is null-homotopic, as the chapter says
+ * (a homotopy from the two-turns curve to the identity). Value: the number
+ * of members that are open, whose lift does not close, or are too coarsely
+ * sampled for the lift; exact, tolerance 0. */
+#define FIG_23_6_LIFT_CLOSES 1 /* the derived class of every member */
 static void fig_23_6_class(const fk_vctx *ctx, fk_vresult *r) {
-  int n, bad = 0, ref = -1;
+  int n, bad = 0, gamma0 = -1;
   double gap = 0.0;
   (void)ctx;
   for (n = HOMOTOPY_STEPS; n >= 0; n--) {
@@ -360,20 +371,21 @@ static void fig_23_6_class(const fk_vctx *ctx, fk_vresult *r) {
     int cls;
     if (sample("homotopy", &a, 0.0, 2 * FK_PI, &c, r)) return;
     cls = fk_rotcurve_lift_closed(&c);
-    if (ref < 0) ref = cls; /* n = 17: gamma[0], the identity curve */
-    if (!fk_rotcurve_closed(&c, CLOSED_TOL) || cls != ref || !(c.max_step_angle < MAX_STEP))
+    if (n == HOMOTOPY_STEPS) gamma0 = cls;
+    if (!fk_rotcurve_closed(&c, CLOSED_TOL) || cls != FIG_23_6_LIFT_CLOSES ||
+        !(c.max_step_angle < MAX_STEP))
       bad++;
     gap = fk_vmax(gap, fk_quat_norm(fk_quat_sub(c.q[c.n - 1], c.q[0])));
     fk_rotcurve_free(&c);
   }
   r->value = bad;
   r->tolerance = 0;
-  fk_vjust(r, "0 (exact): a count of members; the classification itself "
-              "compares the ends of a lift whose steps are <= 0.012 rad, so it "
-              "is unambiguous");
+  fk_vjust(r, "0 (exact): a count of members against the derived class (every "
+              "lift closes); the classification compares the ends of a lift "
+              "whose steps are <= 0.012 rad, so it is unambiguous");
   fk_vnote(r, "%d members gamma[1 - n/17] on [0, 2 pi]: gamma[0]'s lift %s; max "
               "|q_last - q_first| over the family %.3g",
-           HOMOTOPY_STEPS + 1, ref == 1 ? "closes (null-homotopic)" : "ends at -q", gap);
+           HOMOTOPY_STEPS + 1, gamma0 == 1 ? "closes (null-homotopic)" : "ends at -q", gap);
 }
 
 /* Figure 23.6's last claim: gamma[1] over [0, pi] is closed (the rotation
@@ -419,9 +431,9 @@ const fk_vcheck fk_verify_23_5[] = {
     {"(23.38)", "example (i)'s quaternion is cos(t/2) + u sin(t/2)", 1, eq_23_38},
     {"(23.39)", "the ellipses alpha[a,b]: in B3(pi), gamma closed", 1, eq_23_39},
     {"Fig 23.6 (ends)", "gamma[1] = two turns about e1, gamma[0] = identity", 0, fig_23_6_ends},
-    {"Fig 23.6 (continuity)", "gamma[1 - n/17]: consecutive members <= 2 sin(pi/68) apart", 0,
+    {"Fig 23.6 (continuity)", "gamma[1 - n/17]: consecutive members 2 sin(pi/68) apart", 0,
      fig_23_6_continuity},
-    {"Fig 23.6 (class)", "every gamma[1 - n/17] closed, lift closes (as gamma[0])", 0,
+    {"Fig 23.6 (class)", "every gamma[1 - n/17] closed, lift closes (null-homotopic)", 0,
      fig_23_6_class},
     {"Fig 23.6 (one turn)", "gamma[1] on [0, pi]: lift ends at -q; on [0, 2 pi]: closes", 0,
      fig_23_6_one_turn},
