@@ -1,9 +1,14 @@
 /* frenetkit/checks.h -- what the chapter claims about a curve's frames,
- * measured.
+ * measured, and verdicts on sampled values that carry error bars.
  *
  *   fk_closure fk_frames_closure(const fk_frames *f);
  *   int fk_lift_closed(fk_quat q_first, fk_quat q_last);
  *   double fk_lift_max_step(const fk_quat *q, size_t n);
+ *   double fk_lift_max_turn(const fk_frames *f);
+ *   fk_extreme fk_extreme_max(const double *x, const double *e, size_t n,
+ *                             const unsigned char *skip);
+ *   fk_extreme fk_extreme_min(...same...);
+ *   fk_verdict fk_verdict_beyond(double x, double e, double limit, int above);
  *   fk_status fk_limit_table(fk_alpha_fn alpha, const void *ctx, int order,
  *                            fk_vec3 N_inf, fk_vec3 B_inf, const double *t,
  *                            size_t n, fk_limit_row *rows);
@@ -26,6 +31,22 @@
  * order, and far below any gap a plot would show. */
 #define FK_CLOSED_FRAME_GAP 1e-7
 
+/* The largest turn of the frame between consecutive samples, estimated
+ * from its angular velocity (fk_lift_max_turn), for which the
+ * sign-continuous lift is trusted: pi/2 rad.
+ * Exact condition: the lift takes q_{i+1} or -q_{i+1}, whichever has
+ * q_i . q_{i+1} >= 0. Along the curve the unit quaternion moves on S3 at
+ * half the frame's angular speed, so if the frame turns through a total
+ * angle Phi = integral |omega| ds between the samples (Phi >= the angle of
+ * R_i^T R_{i+1}), the continued quaternion is within Phi/2 of q_i on S3 and
+ * q_i . q~_{i+1} >= cos(Phi/2): the sign test picks q~_{i+1} whenever
+ * Phi < pi. Margin: Phi is estimated as the larger endpoint rate times the
+ * arclength between the samples (plus the rates' bars); halving the exact
+ * pi tolerates a rate up to twice the larger endpoint rate in between, and
+ * keeps |q_i . q_{i+1}| >= cos(pi/4) = 0.71, so the sign is not decided by
+ * the quaternions' own errors (~ frame_error, far smaller). */
+#define FK_LIFT_TURN_MAX (0.5 * FK_PI)
+
 typedef struct fk_closure {
   int frame_defined;  /* both end frames exist (neither end degenerate) */
   double frame_gap;   /* |F(t1) - F(t0)|, Frobenius norm; 0 if undefined */
@@ -33,10 +54,16 @@ typedef struct fk_closure {
   int rotation_closed; /* frame_gap <= FK_CLOSED_FRAME_GAP */
   double max_step;    /* largest rotation angle between consecutive regular
                          frames (radians) */
-  int lift_defined;   /* max_step < pi/2: consecutive samples are close
-                         enough for the sign-continuous lift to follow the
-                         frame (a jump, as across an inflection between
-                         samples, or too few samples, makes it meaningless) */
+  double max_turn;    /* fk_lift_max_turn: how far the frame turns between
+                         consecutive regular samples, from its angular
+                         velocity (+inf where a bar is not finite) */
+  int lift_defined;   /* max_step < pi/2 and max_turn < FK_LIFT_TURN_MAX:
+                         consecutive samples are close enough for the
+                         sign-continuous lift to follow the frame. A jump,
+                         as across an inflection between samples, shows in
+                         max_step; too few samples, e.g. two samples one
+                         full turn apart whose frames are equal, only in
+                         max_turn */
   int lift_closed;    /* for closed rotation curves with a defined lift:
                          q(t1) = +q(t0), i.e. the loop is null-homotopic in
                          SO(3) (section 23.5); 0 otherwise */
@@ -47,6 +74,17 @@ typedef struct fk_closure {
  * |Re r|) with r = conj(q_i) q_j, accurate to a few eps. 0 if fewer than
  * two are nonzero. */
 double fk_lift_max_step(const fk_quat *q, size_t n);
+
+/* Between consecutive regular samples i < j (degenerate ones skipped) the
+ * frame turns through about max(w_i, w_j) (s_j - s_i), with s the
+ * arclength and w = |darboux| + hypot(torsion_error, curvature_error) the
+ * angular speed per unit length with its bar (|tau T + kappa B| =
+ * sqrt(tau^2 + kappa^2), so its error is at most hypot of theirs). Returns
+ * the largest such turn, radians; +inf if a bar or value is not finite (an
+ * unverified sample: the turn is unknown); 0 with fewer than two regular
+ * samples. An estimate, not a bound: FK_LIFT_TURN_MAX leaves the margin.
+ * Needs f->darboux, arclength, curvature_error, torsion_error, degenerate. */
+double fk_lift_max_turn(const fk_frames *f);
 
 /* Closure of the sampled curve (f->n >= 2): for a periodic curve sampled
  * over whole periods the frame gap is ~0 while the point gap is the
@@ -83,11 +121,65 @@ fk_status fk_limit_table(fk_alpha_fn alpha, const void *ctx, int order,
  * points, each end joined to F_inf. *closed = 1 if its sign-continuous lift
  * closes (null-homotopic loop), 0 if it ends at -q. *max_gap is the largest
  * angle (radians) between consecutive rotations, including the joins to
- * F_inf: the lift is only meaningful when it is well below pi/2. Returns
+ * F_inf. *closed = -1 (undecided) where the samples cannot follow the
+ * frame: a step of pi/2 or more, or a turn estimated from the angular
+ * velocity, |omega| v dt/ds per unit s, as in fk_lift_max_turn (the joins
+ * to F_inf with the interior end's rate), of FK_LIFT_TURN_MAX or more.
+ * Returns
  * FK_OK, FK_EINVAL (bad order, n < 2), FK_ENONFINITE (alpha not finite on
  * some stencil), FK_EDEGENERATE (a sample with no frame). */
 fk_status fk_limit_loop_lift(fk_alpha_fn alpha, const void *ctx, int order,
                              fk_mat3 F_inf, size_t n, int *closed,
                              double *max_gap);
+
+/* ---- values with error bars ---------------------------------------
+ * A sample is verified when its value x and its bar e are finite and
+ * e >= 0; an unverified one (e = +inf or NaN, as the frames give where they
+ * cannot vouch for a sample) is never an extreme and never a certain
+ * verdict, only a possible one. */
+
+/* The most extreme of x[i], i < n, skip[i] == 0 (skip may be NULL), with
+ * bars e[i], in the sense that can be vouched for. For the largest:
+ *   sample = the verified i with the largest x - e (the first if several):
+ *     its value is certainly attained to within its own bar;
+ *   value, error = x[sample], e[sample];
+ *   bound = the largest x + e over all samples considered (+inf if any is
+ *     unverified): the true maximum over the samples lies in
+ *     [value - error, bound] whenever the bars are honest;
+ *   could_exceed = the samples with x + e > value + error (unverified ones
+ *     included): those whose bars let them exceed the reported extreme by
+ *     more than its own bar, e.g. a sample with a larger x whose bar is
+ *     larger than its margin over the others; farthest = the one reaching
+ *     highest (the first if several), n if none.
+ * The extreme is decided (the true maximum within value +- error) when
+ * could_exceed == 0. fk_extreme_min is the same with the signs reversed
+ * (smallest x + e; bound the smallest x - e, -inf if any is unverified).
+ * With no verified sample: value = error = NaN, sample = n, bound = +-inf
+ * (NaN if no sample is considered at all). */
+typedef struct fk_extreme {
+  double value, error;
+  size_t sample;
+  double bound;
+  size_t could_exceed;
+  size_t farthest;
+} fk_extreme;
+
+fk_extreme fk_extreme_max(const double *x, const double *e, size_t n,
+                          const unsigned char *skip);
+fk_extreme fk_extreme_min(const double *x, const double *e, size_t n,
+                          const unsigned char *skip);
+
+/* Whether x, with bar e, lies beyond a limit: above it (above = 1) or
+ * below it (above = 0). FK_VERDICT_CERTAIN when beyond by more than the
+ * bar (x - e > limit; below: x + e < limit), FK_VERDICT_NO when on the
+ * near side by at least the bar (x + e <= limit; below: x - e >= limit),
+ * else FK_VERDICT_POSSIBLE (within its bar of the limit, or unverified). */
+typedef enum fk_verdict {
+  FK_VERDICT_NO = 0,
+  FK_VERDICT_POSSIBLE = 1,
+  FK_VERDICT_CERTAIN = 2
+} fk_verdict;
+
+fk_verdict fk_verdict_beyond(double x, double e, double limit, int above);
 
 #endif

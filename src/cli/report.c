@@ -96,6 +96,9 @@ int fk_report_write_json(const fk_report *r, const char *path) {
   fprintf(o, ", \"rotation_closed\": %s},\n", r->closure.rotation_closed ? "true" : "false");
   fputs("  \"max_step_angle\": ", o);
   fk_json_num(o, r->closure.max_step);
+  /* null when infinite: a bar is not finite, the turn is unknown */
+  fputs(",\n  \"max_turn_between_samples\": ", o);
+  fk_json_num(o, r->closure.max_turn);
   fprintf(o, ",\n  \"lift_closed\": %s,\n",
           !r->closure.rotation_closed || !r->closure.lift_defined ? "null"
           : r->closure.lift_closed                                 ? "true"
@@ -133,7 +136,7 @@ int fk_report_write_json(const fk_report *r, const char *path) {
       fprintf(o, "}%s\n", i + 1 < FK_LIMIT_ROWS ? "," : "");
     }
     fprintf(o, "    ],\n    \"closed_loop_lift_closed\": %s,\n    \"closed_loop_max_step\": ",
-            r->loop_lift_closed ? "true" : "false");
+            r->loop_lift_closed < 0 ? "null" : r->loop_lift_closed ? "true" : "false");
     fk_json_num(o, r->loop_max_gap);
     fputs("\n  }", o);
   }
@@ -161,6 +164,23 @@ static void rate(FILE *out, double v) {
   else fprintf(out, "%5.2f", v);
 }
 
+/* Why the homotopy class is not given (checks.h, lift_defined): the frame
+ * turns too far between samples by its own angular velocity (too few
+ * samples), or consecutive frames differ by more than it explains (the
+ * frame jumps, as across an inflection between samples). */
+static void lift_undecided(FILE *out, const fk_closure *c) {
+  if (!(c->max_turn < FK_LIFT_TURN_MAX) && isfinite(c->max_turn))
+    fprintf(out, "  lift       undecided: too few samples to follow the frame: it turns up to "
+                 "%.3g rad between samples (the lift needs < pi/2)\n", c->max_turn);
+  else if (!(c->max_turn < FK_LIFT_TURN_MAX))
+    fputs("  lift       undecided: the frame's turn between samples is unknown "
+          "(a curvature or torsion bar is not finite)\n", out);
+  else
+    fprintf(out, "  lift       undecided: consecutive frames differ by up to %.3g rad "
+                 "(>= pi/2): the frame jumps, as across an inflection between samples\n",
+            c->max_step);
+}
+
 void fk_report_print_summary(const fk_report *r, FILE *out) {
   const fk_frames *f = r->frames;
   range k = regular_range(f, f->curvature, f->curvature_error);
@@ -177,9 +197,7 @@ void fk_report_print_summary(const fk_report *r, FILE *out) {
             r->closure.frame_gap, r->closure.point_gap.x, r->closure.point_gap.y,
             r->closure.point_gap.z);
   if (r->closure.rotation_closed && !r->closure.lift_defined)
-    fprintf(out, "  lift       undefined: consecutive frames turn by up to %.3g rad "
-                 "(>= pi/2; the frame jumps, or the sampling is too coarse)\n",
-            r->closure.max_step);
+    lift_undecided(out, &r->closure);
   else if (r->closure.rotation_closed)
     fprintf(out, "  lift       %s\n", r->closure.lift_closed
                 ? "closes: the rotation curve is null-homotopic"
@@ -205,7 +223,9 @@ void fk_report_print_summary(const fk_report *r, FILE *out) {
       fputc('\n', out);
     }
     fprintf(out, "  closed with the limit frame: lift %s\n",
-            r->loop_lift_closed ? "closes" : "ends at -q");
+            r->loop_lift_closed < 0  ? "undecided (too few samples to follow the frame)"
+            : r->loop_lift_closed ? "closes"
+                                  : "ends at -q");
   }
   for (int s = 0; s < r->nsections; s++)
     if (r->sections[s].summary) r->sections[s].summary(out, r->sections[s].ctx);

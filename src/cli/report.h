@@ -29,7 +29,8 @@ typedef struct fk_report {
   fk_closure closure;
   int has_limits;
   fk_limit_row limits[FK_LIMIT_ROWS];
-  int loop_lift_closed; /* the closed curve with the limit frame adjoined */
+  int loop_lift_closed; /* the closed curve with the limit frame adjoined:
+                           1 closes, 0 ends at -q, -1 undecided */
   double loop_max_gap;
   const fk_rmf_summary *rmf;
   const char *source; /* the input file, if any */

@@ -19,7 +19,8 @@ fk_closure fk_frames_closure(const fk_frames *f) {
   c.frame_gap = fk_mat3_norm(fk_mat3_sub(Fb, Fa));
   c.rotation_closed = c.frame_gap <= FK_CLOSED_FRAME_GAP;
   c.max_step = fk_lift_max_step(f->quaternion, f->n);
-  c.lift_defined = c.max_step < 0.5 * FK_PI;
+  c.max_turn = fk_lift_max_turn(f);
+  c.lift_defined = c.max_step < 0.5 * FK_PI && c.max_turn < FK_LIFT_TURN_MAX;
   c.lift_closed = c.rotation_closed && c.lift_defined &&
                   fk_lift_closed(f->quaternion[a], f->quaternion[b]);
   return c;
@@ -42,6 +43,30 @@ double fk_lift_max_step(const fk_quat *q, size_t n) {
       m = a > m ? a : m;
     }
     last = i;
+  }
+  return m;
+}
+
+/* The frame's angular speed per unit length with its bar (checks.h); +inf
+ * where it is not finite. */
+static double turn_rate(const fk_frames *f, size_t i) {
+  double w = fk_vec3_norm(f->darboux[i]) +
+             hypot(f->torsion_error[i], f->curvature_error[i]);
+  return isfinite(w) ? w : INFINITY;
+}
+
+double fk_lift_max_turn(const fk_frames *f) {
+  double m = 0.0, w_last = 0.0;
+  size_t last = f->n;
+  for (size_t i = 0; i < f->n; i++) {
+    if (f->degenerate[i]) continue;
+    double w = turn_rate(f, i);
+    if (last < f->n) {
+      double a = fmax(w, w_last) * (f->arclength[i] - f->arclength[last]);
+      if (!(a <= m)) m = isnan(a) ? INFINITY : a; /* NaN (inf * 0): unknown */
+    }
+    last = i;
+    w_last = w;
   }
   return m;
 }
@@ -94,25 +119,95 @@ fk_status fk_limit_loop_lift(fk_alpha_fn alpha, const void *ctx, int order,
   fk_diff d;
   if (fk_diff_init(&d, order) != 0 || n < 2) return FK_EINVAL;
   const fk_quat q_inf = fk_quat_from_mat3(F_inf);
+  const double ds = FK_PI / (double)n; /* the loop parameter s's step */
   fk_quat q = q_inf;
-  double gap = 0.0;
+  double gap = 0.0, turn = 0.0, w_last = 0.0;
   for (size_t i = 0; i <= n; i++) {
     fk_quat next = q_inf; /* i == n: the join back to F_inf at +infinity */
+    double w = w_last;    /* the joins take the interior end's rate */
     if (i < n) {
-      double s = -0.5 * FK_PI + FK_PI * ((double)i + 0.5) / (double)n;
+      double s = -0.5 * FK_PI + ds * ((double)i + 0.5), t = tan(s);
       fk_frenet fr;
       fk_jet jet;
-      fk_status st = frame_at(&d, alpha, ctx, tan(s), &fr, &jet);
+      fk_status st = frame_at(&d, alpha, ctx, t, &fr, &jet);
       if (st != FK_OK) return st;
       if (fr.degenerate) return FK_EDEGENERATE;
       next = fk_quat_from_mat3(fk_frenet_matrix(&fr));
+      /* |omega| per unit s: (|omega| + its bar) v dt/ds, dt/ds = 1 + t^2 */
+      w = (hypot(fr.torsion, fr.curvature) + hypot(fr.torsion_error, fr.curvature_error)) *
+          fr.speed * (1 + t * t);
+      if (!isfinite(w)) w = INFINITY; /* unverified: the turn is unknown */
+      if (i == 0) w_last = w;
     }
+    /* the first join spans half a step, as does the last */
+    double a_turn = fmax(w, w_last) * (i == 0 || i == n ? 0.5 * ds : ds);
+    if (!(a_turn <= turn)) turn = isnan(a_turn) ? INFINITY : a_turn;
+    w_last = w;
     if (fk_quat_dot(next, q) < 0.0) next = fk_quat_neg(next);
     double a = rotation_angle(q, next);
     gap = a > gap ? a : gap;
     q = next;
   }
-  *closed = fk_lift_closed(q_inf, q);
+  *closed = gap < 0.5 * FK_PI && turn < FK_LIFT_TURN_MAX ? fk_lift_closed(q_inf, q) : -1;
   *max_gap = gap;
   return FK_OK;
+}
+
+/* ---- values with error bars (checks.h) ------------------------------ */
+
+static int verified(double x, double e) { return isfinite(x) && isfinite(e) && e >= 0; }
+
+/* The largest of sgn x (sgn = +-1): see fk_extreme_max. */
+static fk_extreme extreme(const double *x, const double *e, size_t n,
+                          const unsigned char *skip, double sgn) {
+  fk_extreme r = {NAN, NAN, n, NAN, 0, n};
+  double best = -INFINITY, reach = -INFINITY;
+  size_t considered = 0;
+  for (size_t i = 0; i < n; i++) {
+    if (skip && skip[i]) continue;
+    considered++;
+    double y = sgn * x[i];
+    if (verified(x[i], e[i]) && (r.sample == n || y - e[i] > best)) {
+      best = y - e[i];
+      r.sample = i;
+    }
+    double up = verified(x[i], e[i]) ? y + e[i] : INFINITY;
+    reach = up > reach ? up : reach;
+  }
+  if (considered) r.bound = sgn * reach;
+  if (r.sample == n) return r;
+  r.value = x[r.sample];
+  r.error = e[r.sample];
+  const double top = sgn * r.value + r.error;
+  double far = top;
+  for (size_t i = 0; i < n; i++) {
+    if ((skip && skip[i]) || i == r.sample) continue;
+    double up = verified(x[i], e[i]) ? sgn * x[i] + e[i] : INFINITY;
+    if (up > top) {
+      r.could_exceed++;
+      if (up > far) {
+        far = up;
+        r.farthest = i;
+      }
+    }
+  }
+  return r;
+}
+
+fk_extreme fk_extreme_max(const double *x, const double *e, size_t n,
+                          const unsigned char *skip) {
+  return extreme(x, e, n, skip, 1.0);
+}
+
+fk_extreme fk_extreme_min(const double *x, const double *e, size_t n,
+                          const unsigned char *skip) {
+  return extreme(x, e, n, skip, -1.0);
+}
+
+fk_verdict fk_verdict_beyond(double x, double e, double limit, int above) {
+  if (!verified(x, e)) return FK_VERDICT_POSSIBLE;
+  const double y = above ? x - limit : limit - x; /* > 0: beyond */
+  if (y > e) return FK_VERDICT_CERTAIN;
+  if (y <= -e) return FK_VERDICT_NO;
+  return FK_VERDICT_POSSIBLE;
 }
