@@ -77,10 +77,10 @@
  *      a crest taken fast gives negative vertical g (airtime) instead of
  *      turning the rider over. At the first sample the sign gives
  *      up . z >= 0 (or up . r_0 > 0 if that is 0). Where |f_perp| <= its
- *      error bar (below) the rider is weightless and the direction of
- *      f_perp is noise: the previous sample's bank is kept (at the first
- *      sample, the bank that puts up closest to +z, or beta = 0 if T is
- *      vertical) and weightless[i] = 1. beta is the right-handed angle
+ *      error bar (below; always where the bar is not finite) the direction
+ *      of f_perp is noise: the previous sample's bank is kept (at the
+ *      first sample, the bank that puts up closest to +z, or beta = 0 if T
+ *      is vertical). beta is the right-handed angle
  *      about T: an inward bank in a LEFT turn is negative, as the chapter's
  *      roll phi = -30 deg is "banking left" (attitude.h).
  *
@@ -104,8 +104,9 @@
  *  smoothing (FK_SAMPLE_WINDOW_NONE: the samples are clean), which needs
  *  n >= fk_sample_min_points (28 at order 8). The bank is still chosen
  *  for zero lateral force at the track, so a heartline run can show
- *  lateral g where the bank rolls quickly; where a weightless stretch ends
- *  and the bank snaps to the new direction of f_perp, the heartline has a
+ *  lateral g where the bank rolls quickly; where a stretch of free fall
+ *  (f_perp within its bar) ends and the bank snaps to the new direction of
+ *  f_perp, the heartline has a
  *  kink and its forces there are not meaningful (keep H = 0 on such
  *  tracks, or give the up vectors).
  *
@@ -125,9 +126,38 @@
  *  for g_longitudinal (speed_rate = alpha' . alpha'' / v errs like the
  *  normal part). In energy mode T_z cancels exactly from g_longitudinal =
  *  -mu |f_perp| - k v^2 / g, whose bar is mu times that of f_perp plus
+ *  rounding; but where the train is held (on the chain lift, and standing
+ *  after a stall) dv/dt = 0 and g_longitudinal = T_z, whose bar is dT plus
  *  rounding. Not included: the O(h^2) integration error of friction and
  *  drag. With the heartline: the same form with the heartline frames' own
  *  bars and speed (c = 5/3).
+ *  Unverified samples: where an input bar is +inf or NaN (the frames
+ *  cannot vouch for the sample) every bar it enters is +inf; a term whose
+ *  factor is exactly 0 (no speed, no friction) takes no part.
+ *
+ *  Verdicts with bars. No claim of the summary rests on a value whose bar
+ *  could overturn it (checks.h, fk_extreme and fk_verdict_beyond):
+ *    extremes: the reported maximum of a g component is the sample with
+ *      the largest g - e, the value that is certainly reached; the true
+ *      maximum over the samples lies in [value - error, bound], bound the
+ *      largest g + e (+inf with an unverified sample); could_exceed counts
+ *      the samples whose bars reach beyond value + error, such as one
+ *      with a larger g whose bar is larger than its margin over the
+ *      others (it is left out of the extreme, and named as farthest when it
+ *      reaches highest). The extreme is decided when could_exceed is 0.
+ *      Minima likewise. An unverified sample is never an extreme.
+ *    weightless: g_vertical < 0, the seat does not push the rider up (he
+ *      floats, or the restraint holds him down). Certain where g_vertical
+ *      + e < 0 (weightless[i] = 1); possible where the bar reaches 0,
+ *      g_vertical - e < 0 <= g_vertical + e, or the sample is unverified
+ *      (weightless_possible[i] = 1). Free fall, exactly 0 g, is possible,
+ *      never certain: an equality cannot be decided by a bar.
+ *    comfort: a sample is certainly beyond a limit when beyond it by more
+ *      than its bar (g_vertical - e > +5, g_vertical + e < -1.5,
+ *      |g_lateral| - e > 1.5), possibly when its bar reaches the limit or
+ *      it is unverified; the two are counted apart, with the first of
+ *      each. The ride is within the limits when no sample is even possibly
+ *      beyond them, beyond them when one is certainly, else undecided.
  * ======================================================================
  */
 #ifndef FRENETKIT_RIDER_H
@@ -135,6 +165,7 @@
 
 #include <stddef.h>
 
+#include "frenetkit/checks.h"
 #include "frenetkit/frames.h"
 #include "frenetkit/status.h"
 #include "frenetkit/types.h"
@@ -188,30 +219,36 @@ typedef struct fk_rider {
   fk_vec3 *up, *left;     /* the rider's frame with the track's T */
   double *bank;           /* beta, rad, unwrapped: the angle about T from
                              rmf_normal to up; needs rmf_normal */
-  unsigned char *weightless; /* 1 where |f_perp| <= its bar */
+  unsigned char *weightless; /* 1 where certainly weightless:
+                                g_vertical + its bar < 0 (above) */
+  unsigned char *weightless_possible; /* 1 where possibly: the bar reaches
+                                         0 g, or the sample is unverified */
 } fk_rider;
 
-/* A value of one array and the sample where it is attained (the first
- * such sample). */
-typedef struct fk_rider_extreme {
-  double value;
-  size_t sample;
-} fk_rider_extreme;
+/* Samples for which a claim is certain, and for which it is possible (its
+ * bar reaches the limit, or the sample is unverified; not counted as
+ * certain), and the first of each (n if none). */
+typedef struct fk_rider_count {
+  size_t certain, possible;
+  size_t first_certain, first_possible;
+} fk_rider_count;
 
 typedef struct fk_rider_summary {
-  /* over the samples the train reaches (< stall_sample if stalled) */
-  fk_rider_extreme vertical_max, vertical_min;
-  fk_rider_extreme lateral_max, lateral_min;
-  fk_rider_extreme longitudinal_max, longitudinal_min;
-  fk_rider_extreme speed_max;
+  /* over the samples the train reaches (< stall_sample if stalled); the
+     extremes as fk_extreme (checks.h, "Verdicts with bars" above), sample
+     = n if none is verified */
+  fk_extreme vertical_max, vertical_min;
+  fk_extreme lateral_max, lateral_min;
+  fk_extreme longitudinal_max, longitudinal_min;
+  fk_extreme speed_max;   /* no bar: error 0, bound = value */
   double duration;        /* time at the last sample reached (or t*) */
-  size_t weightless_count;
-  /* samples beyond the comfort limits above, and the first of each
-     (n if none) */
-  size_t over_vertical_max, under_vertical_min, beyond_lateral;
-  size_t first_over_vertical_max, first_under_vertical_min,
-      first_beyond_lateral;
-  double max_g_error;     /* the largest g_vertical_error */
+  fk_rider_count weightless;
+  /* beyond the comfort limits: g_vertical > FK_COMFORT_G_VERTICAL_MAX,
+     < FK_COMFORT_G_VERTICAL_MIN, |g_lateral| > FK_COMFORT_G_LATERAL_MAX */
+  fk_rider_count over_vertical_max, under_vertical_min, beyond_lateral;
+  size_t unverified;      /* samples with a bar not finite */
+  double max_g_error;     /* the largest g_vertical_error (+inf if one is
+                             not finite) */
   /* stall (energy mode) */
   int stalled;
   size_t stall_sample;    /* first sample not reached; n if not stalled */
@@ -225,7 +262,7 @@ typedef struct fk_rider_summary {
  *
  * Domain: f from fk_frames_compute or fk_frames_compute_into (also when it
  * returned FK_EDEGENERATE, e.g. a straight track: its frames are filled
- * in), n >= 2, every sample with a tangent (T != 0; a timed track that
+ * in; its bars may be +inf or NaN), n >= 2, every sample with a tangent (T != 0; a timed track that
  * stops, alpha' = 0, has no direction there). rmf_normal: n vectors, needed
  * when o->up is NULL (else may be NULL), not parallel to T_i; o->up[i] not
  * parallel to T_i. Heartline: n >= fk_sample_min_points (sample_diff.h).
@@ -238,7 +275,8 @@ typedef struct fk_rider_summary {
  * lift_end > n, lift_end >= 2 with v0 = 0, timed with friction, drag or
  * lift_end nonzero, rmf_normal NULL with o->up NULL, bank wanted without
  * rmf_normal, an up or rmf vector parallel to T, too few samples for the
- * heartline), FK_EDEGENERATE (a sample without a tangent), FK_ENOMEM, FK_ENONFINITE (a non-finite input value);
+ * heartline), FK_EDEGENERATE (a sample without a tangent), FK_ENOMEM,
+ * FK_ENONFINITE (a non-finite input value other than a bar);
  * sum->bad_sample names the sample behind an FK_EDEGENERATE, an up vector
  * parallel to T or a non-finite value. On failure the output arrays'
  * contents are undefined. */

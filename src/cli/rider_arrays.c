@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "args.h"
+#include "rider_report.h"
 
 const char fk_rider_options_help[] =
     "rider physics (metres, z up; g-forces in the rider's frame):\n"
@@ -93,93 +94,6 @@ static size_t highest_point_end(const fk_frames *f) {
   return top + 1;
 }
 
-static void json_extreme(FILE *o, const char *key, fk_rider_extreme e, const fk_frames *f) {
-  fprintf(o, "\"%s\": {\"value\": ", key);
-  fk_json_num(o, e.value);
-  fprintf(o, ", \"sample\": %zu, \"t\": ", e.sample);
-  fk_json_num(o, e.sample < f->n ? f->t[e.sample] : NAN);
-  fputs(", \"arclength\": ", o);
-  fk_json_num(o, e.sample < f->n ? f->arclength[e.sample] : NAN);
-  fputc('}', o);
-}
-
-static void json_count(FILE *o, const char *key, size_t count, size_t first,
-                       const fk_frames *f) {
-  fprintf(o, "\"%s\": {\"samples\": %zu, \"first_arclength\": ", key, count);
-  fk_json_num(o, first < f->n ? f->arclength[first] : NAN);
-  fputc('}', o);
-}
-
-static void rider_json(FILE *o, const void *ctx) {
-  const fk_rider_cli *r = ctx;
-  const fk_rider_summary *s = &r->sum;
-  const fk_frames *f = r->frames;
-  fprintf(o, "\"rider\": {\n    \"mode\": \"%s\", \"v0\": ", r->energy ? "energy" : "timed");
-  fk_json_num(o, r->energy ? r->opts.v0 : NAN);
-  fputs(", \"friction\": ", o); fk_json_num(o, r->opts.friction);
-  fputs(", \"drag\": ", o); fk_json_num(o, r->opts.drag);
-  fprintf(o, ", \"lift_end\": %zu, \"heartline\": ", r->opts.lift_end);
-  fk_json_num(o, r->opts.heartline);
-  fputs(", \"gravity\": ", o); fk_json_num(o, r->opts.gravity);
-  fputs(",\n    ", o); json_extreme(o, "speed_max", s->speed_max, f);
-  fputs(",\n    ", o); json_extreme(o, "g_vertical_max", s->vertical_max, f);
-  fputs(",\n    ", o); json_extreme(o, "g_vertical_min", s->vertical_min, f);
-  fputs(",\n    ", o); json_extreme(o, "g_lateral_max", s->lateral_max, f);
-  fputs(",\n    ", o); json_extreme(o, "g_lateral_min", s->lateral_min, f);
-  fputs(",\n    ", o); json_extreme(o, "g_longitudinal_max", s->longitudinal_max, f);
-  fputs(",\n    ", o); json_extreme(o, "g_longitudinal_min", s->longitudinal_min, f);
-  fputs(",\n    \"g_error_max\": ", o); fk_json_num(o, s->max_g_error);
-  fputs(", \"duration\": ", o); fk_json_num(o, s->duration);
-  fprintf(o, ", \"weightless_samples\": %zu", s->weightless_count);
-  fputs(",\n    \"comfort\": {\"limits\": {\"g_vertical\": [", o);
-  fk_json_num(o, FK_COMFORT_G_VERTICAL_MIN); fputs(", ", o);
-  fk_json_num(o, FK_COMFORT_G_VERTICAL_MAX); fputs("], \"g_lateral\": [", o);
-  fk_json_num(o, -FK_COMFORT_G_LATERAL_MAX); fputs(", ", o);
-  fk_json_num(o, FK_COMFORT_G_LATERAL_MAX); fputs("]}, ", o);
-  json_count(o, "over_vertical_max", s->over_vertical_max, s->first_over_vertical_max, f);
-  fputs(", ", o);
-  json_count(o, "under_vertical_min", s->under_vertical_min, s->first_under_vertical_min, f);
-  fputs(", ", o);
-  json_count(o, "beyond_lateral", s->beyond_lateral, s->first_beyond_lateral, f);
-  fprintf(o, ", \"within\": %s},\n    \"stalled\": %s",
-          s->over_vertical_max + s->under_vertical_min + s->beyond_lateral ? "false" : "true",
-          s->stalled ? "true" : "false");
-  if (s->stalled) {
-    fputs(", \"stall\": {\"arclength\": ", o); fk_json_num(o, s->stall_arclength);
-    fputs(", \"time\": ", o); fk_json_num(o, s->stall_time);
-    fputc('}', o);
-  }
-  fputs("\n  }", o);
-}
-
-static void summary_extreme(FILE *o, const char *what, fk_rider_extreme lo,
-                            fk_rider_extreme hi, const fk_frames *f) {
-  fprintf(o, "  %-15s %+.3f g (s = %.1f m) .. %+.3f g (s = %.1f m)\n", what, lo.value,
-          f->arclength[lo.sample < f->n ? lo.sample : 0], hi.value,
-          f->arclength[hi.sample < f->n ? hi.sample : 0]);
-}
-
-static void rider_summary(FILE *o, const void *ctx) {
-  const fk_rider_cli *r = ctx;
-  const fk_rider_summary *s = &r->sum;
-  const fk_frames *f = r->frames;
-  fprintf(o, "  rider           %s, speed max %.3f m/s (s = %.1f m), ride %.2f s\n",
-          r->energy ? "speed from energy" : "speed from the time stamps", s->speed_max.value,
-          f->arclength[s->speed_max.sample < f->n ? s->speed_max.sample : 0], s->duration);
-  summary_extreme(o, "g vertical", s->vertical_min, s->vertical_max, f);
-  summary_extreme(o, "g lateral", s->lateral_min, s->lateral_max, f);
-  summary_extreme(o, "g longitudinal", s->longitudinal_min, s->longitudinal_max, f);
-  if (s->over_vertical_max + s->under_vertical_min + s->beyond_lateral == 0)
-    fputs("  comfort         within the indicative limits (vertical -1.5..+5 g, lateral +-1.5 g)\n", o);
-  else
-    fprintf(o, "  comfort         beyond the indicative limits at %zu (vertical > +5 g), "
-               "%zu (< -1.5 g), %zu (|lateral| > 1.5 g) samples\n",
-            s->over_vertical_max, s->under_vertical_min, s->beyond_lateral);
-  if (s->stalled)
-    fprintf(o, "  stall           the train stops at s = %.3f m, t = %.3f s\n", s->stall_arclength,
-            s->stall_time);
-}
-
 int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec3 *up) {
   fk_vtk_poly *p = a->poly;
   fk_rider out = {0};
@@ -197,7 +111,8 @@ int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec
       !(out.g_longitudinal_error = fk_vtk_poly_array_f64(p, "g_longitudinal_error", 1)) ||
       !(out.up = (fk_vec3 *)fk_vtk_poly_array_f64(p, "rider_up", 3)) ||
       !(out.left = (fk_vec3 *)fk_vtk_poly_array_f64(p, "rider_left", 3)) ||
-      !(out.weightless = fk_vtk_poly_array_u8(p, "weightless", 1))) {
+      !(out.weightless = fk_vtk_poly_array_u8(p, "weightless", 1)) ||
+      !(out.weightless_possible = fk_vtk_poly_array_u8(p, "weightless_possible", 1))) {
     fk_cli_error("cannot allocate the rider arrays: %s", fk_vtk_poly_error(p));
     return -1;
   }
@@ -208,7 +123,14 @@ int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec
                  i < a->frames.n ? a->frames.t[i] : 0.0);
     return -1;
   }
-  if (fk_report_add_section(&a->report, (fk_report_section){rider_json, rider_summary, r}))
+  r->g[0] = out.g_vertical;
+  r->g[1] = out.g_lateral;
+  r->g[2] = out.g_longitudinal;
+  r->g_error[0] = out.g_vertical_error;
+  r->g_error[1] = out.g_lateral_error;
+  r->g_error[2] = out.g_longitudinal_error;
+  if (fk_report_add_section(&a->report, (fk_report_section){fk_rider_report_json,
+                                                            fk_rider_report_summary, r}))
     return -1;
   r->up = out.up;
   r->left = out.left;

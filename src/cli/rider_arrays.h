@@ -15,6 +15,7 @@ typedef struct fk_rider_cli {
   fk_rider_summary sum;
   const fk_frames *frames;
   const fk_vec3 *up, *left; /* the rider's frame, in the polydata */
+  const double *g[3], *g_error[3]; /* vertical, lateral, longitudinal */
 } fk_rider_cli;
 
 void fk_rider_cli_init(fk_rider_cli *r);
@@ -33,8 +34,8 @@ int fk_rider_wanted(const fk_rider_cli *r, int timed_input);
 /* Compute the rider's speed, time, frame and g-forces on a's frames (after
  * fk_analysis_add_rmf), add the arrays rider_speed, rider_time, g_vertical,
  * g_lateral, g_longitudinal, g_vertical_error, g_lateral_error,
- * g_longitudinal_error, rider_up, rider_left, weightless to a->poly, and
- * the report section "rider". up: the track's own up vectors or NULL.
+ * g_longitudinal_error, rider_up, rider_left, weightless, weightless_possible
+ * to a->poly, and the report section "rider" (rider_report.h). up: the track's own up vectors or NULL.
  * r must outlive the report. Returns 0, or -1 after a message. */
 int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec3 *up);
 

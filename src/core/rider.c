@@ -22,9 +22,9 @@
 #define UP_PARALLEL_TOL (16 * EPS)
 
 typedef struct work {
-  double *v, *accel, *time, *fperr, *bank, *gv, *gl, *gt;
+  double *v, *accel, *time, *fperr, *bank, *gv, *gl, *gt, *gterr;
   fk_vec3 *up, *left, *force;
-  unsigned char *weightless;
+  unsigned char *weightless, *maybe;
   void *block;
 } work;
 
@@ -37,8 +37,9 @@ static fk_status work_init(work *w, const fk_rider *out, size_t n) {
   size_t nd = 0, nv = 0, nb = 0;
   nd += !out->speed + !out->accel + !out->time + 1 + !out->bank;
   nd += !out->g_vertical + !out->g_lateral + !out->g_longitudinal;
+  nd += !out->g_longitudinal_error;
   nv += !out->up + !out->left + !out->force;
-  nb += !out->weightless;
+  nb += !out->weightless + !out->weightless_possible;
   size_t bytes = n * (nd * sizeof(double) + nv * sizeof(fk_vec3) + nb);
   w->block = malloc(bytes ? bytes : 1);
   if (!w->block) return FK_ENOMEM;
@@ -62,10 +63,12 @@ static fk_status work_init(work *w, const fk_rider *out, size_t n) {
   TAKE(w->gv, out->g_vertical, double);
   TAKE(w->gl, out->g_lateral, double);
   TAKE(w->gt, out->g_longitudinal, double);
+  TAKE(w->gterr, out->g_longitudinal_error, double);
   TAKE(w->up, out->up, fk_vec3);
   TAKE(w->left, out->left, fk_vec3);
   TAKE(w->force, out->force, fk_vec3);
   TAKE(w->weightless, out->weightless, unsigned char);
+  TAKE(w->maybe, out->weightless_possible, unsigned char);
 #undef TAKE
   return FK_OK;
 }
@@ -163,14 +166,23 @@ static void energy_times(const fk_frames *f, work *w, fk_rider_summary *s) {
 /* rider.h, "Error bars": c = 1 + 2/3 when v is the frames' speed. */
 #define TIMED_SPEED_FACTOR (5.0 / 3.0)
 
+/* c e, a term of a bar: 0 when its factor c (finite, >= 0) is 0, so that
+ * an unverified bar (+inf, NaN) is not carried where it has no effect;
+ * else +inf for such a bar (rider.h, "Unverified samples"). */
+static double bar_term(double c, double e) {
+  if (c == 0) return 0;
+  return isnan(e) ? INFINITY : c * e;
+}
+
 /* The bar on f_perp from frames h at sample i, for v^2 and a_t (rider.h,
  * "Error bars"). */
 static double force_bar(const fk_frames *h, size_t i, double v2, double a_t, double g,
                         double c) {
   const double kap = h->degenerate[i] ? 0 : h->curvature[i];
-  return (c * v2 * h->curvature_error[i] + v2 * kap * h->frame_error[i] +
-          fabs(a_t) * h->tangent_error[i]) / g +
-         2 * h->tangent_error[i] + 16 * EPS * (1 + v2 * kap / g);
+  return bar_term(c * v2 / g, h->curvature_error[i]) +
+         bar_term(v2 * kap / g, h->frame_error[i]) +
+         bar_term(fabs(a_t) / g + 2, h->tangent_error[i]) +
+         16 * EPS * (1 + v2 * kap / g);
 }
 
 /* The specific force of the track at sample i, in g, and the bar on its
@@ -205,7 +217,6 @@ static fk_status rider_frames(const fk_frames *f, const fk_vec3 *rmf,
   for (size_t i = 0; i < f->n; i++) {
     const fk_vec3 T = f->T[i];
     fk_vec3 up;
-    w->weightless[i] = 0;
     if (o->up) {
       fk_vec3 u = o->up[i];
       fk_vec3 p = fk_vec3_sub(u, fk_vec3_scale(T, fk_vec3_dot(u, T)));
@@ -232,8 +243,8 @@ static fk_status rider_frames(const fk_frames *f, const fk_vec3 *rmf,
                    ? atan2(fk_vec3_dot(zp, sb), fk_vec3_dot(zp, r))
                    : 0;
       }
-      if (fk_vec3_norm(fp) <= w->fperr[i]) {
-        w->weightless[i] = 1; /* f_perp is noise: keep the bank */
+      if (!(fk_vec3_norm(fp) > w->fperr[i])) {
+        /* f_perp is noise (or its bar unknown): keep the bank */
       } else {
         double b = atan2(fk_vec3_dot(fp, sb), fk_vec3_dot(fp, r));
         prev = nearest_branch(b, prev, FK_PI);
@@ -285,39 +296,47 @@ static fk_status heartline(const fk_frames *f, const fk_rider_opts *o,
   return FK_OK;
 }
 
-static void extreme(fk_rider_extreme *e, double x, size_t i, int want_max) {
-  if (want_max ? x > e->value : x < e->value) {
-    e->value = x;
-    e->sample = i;
-  }
+/* Count sample i under the verdict v. */
+static void count(fk_rider_count *c, fk_verdict v, size_t i) {
+  if (v == FK_VERDICT_CERTAIN && c->certain++ == 0) c->first_certain = i;
+  if (v == FK_VERDICT_POSSIBLE && c->possible++ == 0) c->first_possible = i;
 }
 
+/* fk_extreme over the samples reached, [0, end): "none" is n, not end. */
+static fk_extreme reached_extreme(const double *x, const double *e, size_t end, size_t n,
+                                  int want_max) {
+  fk_extreme r = want_max ? fk_extreme_max(x, e, end, NULL) : fk_extreme_min(x, e, end, NULL);
+  if (r.sample == end) r.sample = n;
+  if (r.farthest == end) r.farthest = n;
+  return r;
+}
+
+/* The summary (rider.h, "Verdicts with bars"). */
 static void summarise(const fk_frames *f, const work *w,
                       fk_rider_summary *s) {
-  const double *gv = w->gv, *gl = w->gl, *gt = w->gt;
+  const double *gv = w->gv, *gl = w->gl, *gt = w->gt, *e = w->fperr;
   const size_t n = f->n, end = s->stalled ? s->stall_sample : n;
-  fk_rider_extreme lo = {INFINITY, 0}, hi = {-INFINITY, 0};
-  s->vertical_max = s->lateral_max = s->longitudinal_max = s->speed_max = hi;
-  s->vertical_min = s->lateral_min = s->longitudinal_min = lo;
-  s->first_over_vertical_max = s->first_under_vertical_min =
-      s->first_beyond_lateral = n;
+  s->vertical_max = reached_extreme(gv, e, end, n, 1);
+  s->vertical_min = reached_extreme(gv, e, end, n, 0);
+  s->lateral_max = reached_extreme(gl, e, end, n, 1);
+  s->lateral_min = reached_extreme(gl, e, end, n, 0);
+  s->longitudinal_max = reached_extreme(gt, w->gterr, end, n, 1);
+  s->longitudinal_min = reached_extreme(gt, w->gterr, end, n, 0);
+  fk_extreme sp = {-INFINITY, 0, n, -INFINITY, 0, n};
+  const fk_rider_count none = {0, 0, n, n};
+  s->weightless = s->over_vertical_max = s->under_vertical_min = s->beyond_lateral = none;
   for (size_t i = 0; i < end; i++) {
-    extreme(&s->vertical_max, gv[i], i, 1);
-    extreme(&s->vertical_min, gv[i], i, 0);
-    extreme(&s->lateral_max, gl[i], i, 1);
-    extreme(&s->lateral_min, gl[i], i, 0);
-    extreme(&s->longitudinal_max, gt[i], i, 1);
-    extreme(&s->longitudinal_min, gt[i], i, 0);
-    extreme(&s->speed_max, w->v[i], i, 1);
-    s->weightless_count += w->weightless[i];
-    if (w->fperr[i] > s->max_g_error) s->max_g_error = w->fperr[i];
-    if (gv[i] > FK_COMFORT_G_VERTICAL_MAX && s->over_vertical_max++ == 0)
-      s->first_over_vertical_max = i;
-    if (gv[i] < FK_COMFORT_G_VERTICAL_MIN && s->under_vertical_min++ == 0)
-      s->first_under_vertical_min = i;
-    if (fabs(gl[i]) > FK_COMFORT_G_LATERAL_MAX && s->beyond_lateral++ == 0)
-      s->first_beyond_lateral = i;
+    if (w->v[i] > sp.value) sp.value = sp.bound = w->v[i], sp.sample = i;
+    if (!(e[i] <= s->max_g_error)) s->max_g_error = isnan(e[i]) ? INFINITY : e[i];
+    s->unverified += !(isfinite(e[i]) && isfinite(w->gterr[i]));
+    count(&s->weightless, fk_verdict_beyond(gv[i], e[i], 0, 0), i);
+    count(&s->over_vertical_max, fk_verdict_beyond(gv[i], e[i], FK_COMFORT_G_VERTICAL_MAX, 1), i);
+    count(&s->under_vertical_min, fk_verdict_beyond(gv[i], e[i], FK_COMFORT_G_VERTICAL_MIN, 0),
+          i);
+    count(&s->beyond_lateral, fk_verdict_beyond(fabs(gl[i]), e[i], FK_COMFORT_G_LATERAL_MAX, 1),
+          i);
   }
+  s->speed_max = sp;
   s->duration = s->stalled ? s->stall_time : w->time[n - 1];
 }
 
@@ -346,8 +365,7 @@ static fk_status frames_usable(const fk_frames *f, const fk_vec3 *rmf,
   for (size_t i = 0; i < f->n; i++) {
     *bad = i;
     if (!finite3(f->point[i]) || !finite3(f->T[i]) ||
-        !isfinite(f->curvature[i]) || !isfinite(f->curvature_error[i]) ||
-        !isfinite(f->speed[i]) || !isfinite(f->speed_rate[i]) ||
+        !isfinite(f->curvature[i]) || !isfinite(f->speed[i]) || !isfinite(f->speed_rate[i]) ||
         !isfinite(f->arclength[i]) || !isfinite(f->t[i]) ||
         (rmf && !finite3(rmf[i])) || (!f->degenerate[i] && !finite3(f->N[i])))
       return FK_ENONFINITE;
@@ -372,8 +390,9 @@ fk_status fk_rider_compute(const fk_frames *f, const fk_vec3 *rmf_normal,
   const size_t n = f->n;
   s->stall_sample = s->bad_sample = n;
   if (n < 2 || !f->t || !f->point || !f->T || !f->N || !f->curvature ||
-      !f->curvature_error || !f->speed || !f->speed_rate || !f->arclength ||
-      !f->degenerate || !opts_valid(f, rmf_normal, o, out))
+      !f->curvature_error || !f->tangent_error || !f->frame_error || !f->speed ||
+      !f->speed_rate || !f->arclength || !f->degenerate ||
+      !opts_valid(f, rmf_normal, o, out))
     return FK_EINVAL;
   fk_status st = frames_usable(f, rmf_normal, o, &s->bad_sample);
   if (st != FK_OK) return st;
@@ -406,15 +425,19 @@ fk_status fk_rider_compute(const fk_frames *f, const fk_vec3 *rmf_normal,
       w.gt[i] = fk_vec3_dot(fv, f->T[i]);
       if (out->g_vertical_error) out->g_vertical_error[i] = w.fperr[i];
       if (out->g_lateral_error) out->g_lateral_error[i] = w.fperr[i];
-      if (out->g_longitudinal_error) {
-        /* timed: speed_rate = alpha' . alpha'' / v errs like the normal
-         * part; energy: T_z cancels exactly, friction carries mu |f_perp| */
-        double kap = f->degenerate[i] ? 0 : f->curvature[i];
-        out->g_longitudinal_error[i] =
-            o->timed || o->heartline != 0 ? w.fperr[i]
-                     : o->friction * w.fperr[i] +
-                           16 * EPS * (1 + w.v[i] * w.v[i] * kap / g);
-      }
+      /* timed: speed_rate = alpha' . alpha'' / v errs like the normal
+       * part; energy: T_z cancels exactly, friction carries mu |f_perp|,
+       * except where the train is held (dv/dt = 0: g_longitudinal = T_z) */
+      const double kap = f->degenerate[i] ? 0 : f->curvature[i];
+      const double round = 16 * EPS * (1 + w.v[i] * w.v[i] * kap / g);
+      const int held = i < o->lift_end || (s->stalled && i >= s->stall_sample);
+      w.gterr[i] = o->timed || o->heartline != 0 ? w.fperr[i]
+                   : held ? bar_term(1, f->tangent_error[i]) + round
+                          : bar_term(o->friction, w.fperr[i]) + round;
+      /* weightless: g_vertical < 0 for certain, or within the bar */
+      fk_verdict wv = fk_verdict_beyond(w.gv[i], w.fperr[i], 0, 0);
+      w.weightless[i] = wv == FK_VERDICT_CERTAIN;
+      w.maybe[i] = wv == FK_VERDICT_POSSIBLE;
     }
     summarise(f, &w, s);
   }

@@ -26,8 +26,9 @@
  *   f . (z x T) = f . n_c = +k2 (the car pushes the rider inward, to his
  *   left).
  * Ballistic parabola z = -g x^2 / (2 u^2) (x = u t, z = -g t^2 / 2 in
- *   time): the free fall's own path, a = g_vec, f = 0: every component 0
- *   and every sample weightless.
+ *   time): the free fall's own path, a = g_vec, f = 0: every component 0,
+ *   so every sample possibly weightless (0 g within its bar) and none
+ *   certainly (that would need g_vertical + bar < 0, rider.h).
  * Level straight (s, 0, 0):
  *   friction mu: d(v^2/2)/ds = -mu g (|f_perp| = 1), v^2 = v0^2 - 2 mu g s,
  *     t = (v0 - v) / (mu g); the train stops at s* = v0^2 / (2 mu g) at
@@ -66,7 +67,7 @@ typedef struct ride {
   fk_vec3 *rmf;
   double *buf;
   fk_vec3 *vbuf;
-  unsigned char *wl;
+  unsigned char *wl, *wp;
   fk_rider out;
   fk_rider_summary sum;
   fk_status st;
@@ -78,6 +79,7 @@ static void ride_free(ride *r) {
   free(r->buf);
   free(r->vbuf);
   free(r->wl);
+  free(r->wp);
   memset(r, 0, sizeof *r);
 }
 
@@ -92,13 +94,14 @@ static int ride_run(ride *r, fk_alpha_fn alpha, const void *ctx, double t0,
   r->buf = malloc(10 * n * sizeof *r->buf);
   r->vbuf = malloc(3 * n * sizeof *r->vbuf);
   r->wl = malloc(n);
-  if (!r->rmf || !r->buf || !r->vbuf || !r->wl) return 0;
+  r->wp = malloc(n);
+  if (!r->rmf || !r->buf || !r->vbuf || !r->wl || !r->wp) return 0;
   if (fk_rmf_compute(r->f.point, r->f.T, n, r0, r->rmf, NULL) != FK_OK)
     return 0;
   double *b = r->buf;
   r->out = (fk_rider){b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n,
                       b + 6 * n, b + 7 * n, b + 8 * n, r->vbuf,
-                      r->vbuf + n, r->vbuf + 2 * n, b + 9 * n, r->wl};
+                      r->vbuf + n, r->vbuf + 2 * n, b + 9 * n, r->wl, r->wp};
   r->st = fk_rider_compute(&r->f, r->rmf, o, &r->out, &r->sum);
   return 1;
 }
@@ -230,7 +233,8 @@ static void test_loop_timed(void) {
   worst_check("speed = v", &ws);
   CHECK_NEAR(r.out.g_vertical[0], 1 + k2, r.out.g_vertical_error[0] + 1e-15);
   CHECK_NEAR(r.out.g_vertical[500], k2 - 1, r.out.g_vertical_error[500] + 1e-15);
-  CHECK(r.sum.weightless_count == 0 && !r.sum.stalled);
+  /* g_vertical >= k2 - 1 = 1 with bars ~1e-9: certainly not weightless */
+  CHECK(r.sum.weightless.certain == 0 && r.sum.weightless.possible == 0 && !r.sum.stalled);
   CHECK(r.sum.vertical_max.sample == 0 || r.sum.vertical_max.sample == n - 1);
   CHECK(r.sum.vertical_min.sample == 500);
   ride_free(&r);
@@ -290,9 +294,12 @@ static void test_loop_energy(void) {
   worst_check("v^2 = v0^2 - 2 g z", &ws);
   worst_check("time = Simpson of R/v", &wtime);
   /* 7 g at the bottom is beyond the +5 g comfort limit: every sample with
-   * 4 + 3 cos th > 5 (none is within its bar of 5 at this sampling) */
-  CHECK(r.sum.over_vertical_max == over && over > 0);
-  CHECK(r.sum.first_over_vertical_max == 0);
+   * 4 + 3 cos th > 5 (none is within its bar of 5 at this sampling), for
+   * certain; nothing possibly */
+  CHECK(r.sum.over_vertical_max.certain == over && over > 0);
+  CHECK(r.sum.over_vertical_max.possible == 0);
+  CHECK(r.sum.over_vertical_max.first_certain == 0);
+  CHECK(r.sum.over_vertical_max.first_possible == n);
   CHECK_NEAR(r.sum.vertical_max.value, 7, r.sum.max_g_error + 1e-14);
   CHECK_NEAR(r.sum.vertical_min.value, 1, r.sum.max_g_error + 1e-14);
   CHECK(r.sum.vertical_min.sample == 500);
@@ -412,7 +419,10 @@ static void test_parabola(void) {
     worst_check("g_lateral = 0", &wl);
     worst_check("g_longitudinal = 0", &wt);
     worst_check("free-fall speed", &wsp);
-    CHECK(r.sum.weightless_count == n);
+    CHECK(r.sum.weightless.certain == 0 && r.sum.weightless.possible == n);
+    size_t flagged = 0;
+    for (size_t i = 0; i < n; i++) flagged += r.out.weightless[i] + !r.out.weightless_possible[i];
+    CHECK(flagged == 0);
     /* the bank kept from the first sample: up closest to +z there */
     CHECK(r.out.up[0].z > 0);
     ride_free(&r);
@@ -817,8 +827,10 @@ static void test_coaster(void) {
            s.vertical_min.value, s.vertical_max.value, s.vertical_min.sample,
            s.vertical_max.sample, fmax(fabs(s.lateral_min.value), fabs(s.lateral_max.value)),
            s.longitudinal_min.value, s.longitudinal_max.value, s.speed_max.value, s.duration);
-    /* the defaults stay inside the indicative comfort limits */
-    CHECK(s.over_vertical_max == 0 && s.under_vertical_min == 0 && s.beyond_lateral == 0);
+    /* the defaults stay inside the indicative comfort limits (the closed
+     * form above): no sample may be beyond them for certain */
+    CHECK(s.over_vertical_max.certain == 0 && s.under_vertical_min.certain == 0 &&
+          s.beyond_lateral.certain == 0 && s.weightless.certain == 0);
   }
   free(rmf);
   free(buf);
