@@ -6,16 +6,24 @@
 
 #include "args.h"
 
-typedef struct range { double min, max, max_error; } range;
+/* The range of a value with bars over the regular samples: the extremes
+ * that the bars cannot overturn (checks.h, fk_extreme: min and max are
+ * values certainly reached, the true extremes lie within [lo.bound,
+ * lo.value + lo.error] and [hi.value - hi.error, hi.bound]), the largest
+ * finite bar, and the samples whose bar is not finite (never an extreme). */
+typedef struct range {
+  fk_extreme lo, hi;
+  double max_error;
+  size_t unverified;
+} range;
 
-/* Min and max of v over the regular samples, and the largest error. */
 static range regular_range(const fk_frames *f, const double *v, const double *e) {
-  range r = {INFINITY, -INFINITY, 0.0};
+  range r = {fk_extreme_min(v, e, f->n, f->degenerate), fk_extreme_max(v, e, f->n, f->degenerate),
+             0.0, 0};
   for (size_t i = 0; i < f->n; i++) {
     if (f->degenerate[i]) continue;
-    r.min = v[i] < r.min ? v[i] : r.min;
-    r.max = v[i] > r.max ? v[i] : r.max;
-    r.max_error = e[i] > r.max_error ? e[i] : r.max_error;
+    if (isfinite(e[i]) && isfinite(v[i])) r.max_error = e[i] > r.max_error ? e[i] : r.max_error;
+    else r.unverified++;
   }
   return r;
 }
@@ -43,10 +51,16 @@ void fk_json_str(FILE *o, const char *s) {
 }
 
 
+/* min, max, max_error (null where no regular sample is verified), the
+ * bounds of the true extremes (null: unbounded, an unverified sample) and
+ * the number of unverified samples. */
 static void range_obj(FILE *o, const char *key, range r) {
-  fprintf(o, "  \"%s\": {\"min\": ", key); fk_json_num(o, r.min);
-  fputs(", \"max\": ", o); fk_json_num(o, r.max);
-  fputs(", \"max_error\": ", o); fk_json_num(o, r.max_error); fputs("},\n", o);
+  fprintf(o, "  \"%s\": {\"min\": ", key); fk_json_num(o, r.lo.value);
+  fputs(", \"max\": ", o); fk_json_num(o, r.hi.value);
+  fputs(", \"max_error\": ", o); fk_json_num(o, isfinite(r.hi.value) ? r.max_error : NAN);
+  fputs(", \"min_bound\": ", o); fk_json_num(o, r.lo.bound);
+  fputs(", \"max_bound\": ", o); fk_json_num(o, r.hi.bound);
+  fprintf(o, ", \"unverified\": %zu},\n", r.unverified);
 }
 
 static const char *step_mode_name(fk_step_mode m) {
@@ -181,15 +195,42 @@ static void lift_undecided(FILE *out, const fk_closure *c) {
             c->max_step);
 }
 
+/* "  curvature  MIN .. MAX  (error <= E)", and under it what the bars
+ * leave open: a sample whose bar lets the true extreme lie beyond the
+ * printed one by visibly more than E (a larger value with a larger bar),
+ * and the unverified samples left out. Visibly: by more than E's own
+ * printed precision (2 digits: 5% of E) and the values' (12 digits: 5e-13
+ * relative), so that a plateau, equal values within rounding whose bars
+ * differ, is not reported as undecided. */
+static void print_range(FILE *out, const char *what, range g, const fk_frames *f) {
+  if (!isfinite(g.lo.value)) {
+    fprintf(out, "  %-10s no verified regular sample\n", what);
+    return;
+  }
+  fprintf(out, "  %-10s %.12g .. %.12g  (error <= %.2g)\n", what, g.lo.value, g.hi.value,
+          g.max_error);
+  const fk_extreme *e[2] = {&g.lo, &g.hi};
+  for (int k = 0; k < 2; k++) {
+    const double sgn = k ? 1 : -1, edge = e[k]->value + sgn * g.max_error;
+    const double visible = fmax(0.05 * g.max_error, 5e-13 * fabs(e[k]->value));
+    if (!(sgn * (e[k]->bound - edge) > visible) || e[k]->farthest >= f->n) continue;
+    if (isfinite(e[k]->bound))
+      fprintf(out, "             %s undecided: a bar lets it reach %.6g (t = %.6g)\n",
+              k ? "max" : "min", e[k]->bound, f->t[e[k]->farthest]);
+  }
+  if (g.unverified)
+    fprintf(out, "             %zu regular samples without a finite bar, left out "
+                 "(the first at t = %.6g)\n", g.unverified, f->t[g.hi.farthest < f->n
+                                                                  ? g.hi.farthest : 0]);
+}
+
 void fk_report_print_summary(const fk_report *r, FILE *out) {
   const fk_frames *f = r->frames;
-  range k = regular_range(f, f->curvature, f->curvature_error);
-  range t = regular_range(f, f->torsion, f->torsion_error);
   fprintf(out, "%s on [%.17g, %.17g]: %zu samples, order %d, step %.3g (%s)\n",
           r->curve->name, r->t0, r->t1, f->n, f->order, f->step,
           step_mode_name(f->step_mode));
-  fprintf(out, "  curvature  %.12g .. %.12g  (error <= %.2g)\n", k.min, k.max, k.max_error);
-  fprintf(out, "  torsion    %.12g .. %.12g  (error <= %.2g)\n", t.min, t.max, t.max_error);
+  print_range(out, "curvature", regular_range(f, f->curvature, f->curvature_error), f);
+  print_range(out, "torsion", regular_range(f, f->torsion, f->torsion_error), f);
   fprintf(out, "  SO(3) residual max %.2g\n", f->so3_residual_max);
   if (r->closure.frame_defined &&
       (r->curve->periodicity != FK_APERIODIC || r->closure.rotation_closed))

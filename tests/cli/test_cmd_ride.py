@@ -12,7 +12,11 @@
       force is g to 1e-6: v^2 = v0^2 - 2 mu g s;
   the sample coaster with a chain lift: the bottom of the drop is reached at
       sqrt(v0^2 + 2 g drop);
-and that the options are refused when they do not fit together.
+that the report's verdicts follow the bars (rider.h, "Verdicts with bars":
+the circle, 1.46 g everywhere with bars ~1e-9, is within the comfort limits
+and never weightless, decided; each extreme carries its bound; the JSON is
+strict, with null for what is unknown), and that the options are refused
+when they do not fit together.
 
 usage: test_cmd_ride.py FRENETKIT
 """
@@ -30,6 +34,33 @@ import clitest  # noqa: E402
 
 
 G = 9.80665
+EXTREME_KEYS = {"value", "error", "sample", "t", "arclength", "bound", "could_exceed",
+                "farthest"}
+
+
+def not_json(name):
+    raise ValueError(f"{name} is not JSON")
+
+
+def check_extremes(what, r):
+    """Each extreme's shape, and its enclosure [value - error, bound] (max)
+    or [bound, value + error] (min) the right way round."""
+    for comp in ("g_vertical", "g_lateral", "g_longitudinal"):
+        for side, sgn in (("max", 1), ("min", -1)):
+            e = r[f"{comp}_{side}"]
+            if set(e) != EXTREME_KEYS:
+                fail(f"{what} {comp}_{side}: keys {sorted(e)}")
+                continue
+            if e["value"] is None:
+                continue
+            # bound is x + e of some sample, at least value + error: to the
+            # rounding of that sum, an ulp of |value| + error
+            ulp = 4e-16 * (abs(e["value"]) + e["error"])
+            if e["bound"] is not None and sgn * (e["bound"] - e["value"]) < e["error"] - ulp:
+                fail(f"{what} {comp}_{side}: bound {e['bound']} inside value +- error")
+            if (e["could_exceed"] == 0) != (e["farthest"] is None):
+                fail(f"{what} {comp}_{side}: could_exceed {e['could_exceed']}, "
+                     f"farthest {e['farthest']}")
 
 
 def analyze(name, *args):
@@ -39,7 +70,7 @@ def analyze(name, *args):
         fail(f"analyze {' '.join(args)}: exit {rc}: {err.strip()}")
         return None, None
     with open(os.path.join(d, name + ".json")) as f:
-        rep = json.load(f)
+        rep = json.load(f, parse_constant=not_json)
     with open(os.path.join(d, name + ".csv")) as f:
         rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
     return rep, rows
@@ -60,8 +91,23 @@ def case_circle():
         near("circle rider_speed", r["rider_speed"], v, 1e-12 * v)
         if clitest.failures():
             return
-    if rep["rider"]["comfort"]["within"] is not True:
-        fail("circle: 1.5 g is within the comfort limits")
+    r = rep["rider"]
+    check_extremes("circle", r)
+    c = r["comfort"]
+    if c["within"] is not True or c["verdict"] != "within":
+        fail(f"circle: 1.46 g is within the comfort limits: {c['within']}, {c['verdict']}")
+    for key in ("over_vertical_max", "under_vertical_min", "beyond_lateral"):
+        if c[key]["certain"]["samples"] + c[key]["possible"]["samples"] != 0:
+            fail(f"circle: comfort {key} {c[key]}")
+    w = r["weightless"]
+    if w["certain"]["samples"] + w["possible"]["samples"] != 0 or any(
+            row["weightless"] or row["weightless_possible"] for row in rows):
+        fail(f"circle: weightless {w}")
+    # 1.46 g everywhere, decided: a plateau, so bars of ~1e-9 may leave
+    # other samples within them of it, but never beyond 1e-6 of the truth
+    m = r["g_vertical_max"]
+    near("circle g_vertical_max", m["value"], math.sqrt(1 + q * q), 1e-9)
+    near("circle g_vertical_max bound", m["bound"], math.sqrt(1 + q * q), 1e-6)
 
 
 def case_stall():
@@ -117,6 +163,7 @@ def case_coaster():
             return
     if rep["rider"]["mode"] != "energy" or rep["rider"]["lift_end"] != top + 1:
         fail(f"coaster: rider section {rep['rider']['mode']}, lift_end {rep['rider']['lift_end']}")
+    check_extremes("coaster", rep["rider"])
 
 
 BAD = [
