@@ -263,7 +263,7 @@ static fk_status rider_frames(const fk_frames *f, const fk_vec3 *rmf,
  * differentiated as clean samples in the track's parameter, its speed
  * law from the track's by sigma = dt / dtime = v / S. Replaces force and
  * fperr by the heart's (the bar of the same form, with the heartline's own
- * curvature bar; c = 4 as for a timed track: S_h carries its own error). */
+ * curvature bar; c = 5/3 as for a timed track: S_h carries its own error). */
 static fk_status heartline(const fk_frames *f, const fk_rider_opts *o,
                            work *w, const fk_rider_summary *s) {
   const size_t n = f->n, end = s->stalled ? s->stall_sample : n;
@@ -429,11 +429,11 @@ fk_status fk_rider_compute(const fk_frames *f, const fk_vec3 *rmf_normal,
        * part; energy: T_z cancels exactly, friction carries mu |f_perp|,
        * except where the train is held (dv/dt = 0: g_longitudinal = T_z) */
       const double kap = f->degenerate[i] ? 0 : f->curvature[i];
-      const double round = 16 * EPS * (1 + w.v[i] * w.v[i] * kap / g);
+      const double rnd = 16 * EPS * (1 + w.v[i] * w.v[i] * kap / g);
       const int held = i < o->lift_end || (s->stalled && i >= s->stall_sample);
       w.gterr[i] = o->timed || o->heartline != 0 ? w.fperr[i]
-                   : held ? bar_term(1, f->tangent_error[i]) + round
-                          : bar_term(o->friction, w.fperr[i]) + round;
+                   : held ? bar_term(1, f->tangent_error[i]) + rnd
+                          : bar_term(o->friction, w.fperr[i]) + rnd;
       /* weightless: g_vertical < 0 for certain, or within the bar */
       fk_verdict wv = fk_verdict_beyond(w.gv[i], w.fperr[i], 0, 0);
       w.weightless[i] = wv == FK_VERDICT_CERTAIN;
