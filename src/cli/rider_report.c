@@ -147,7 +147,8 @@ static void print_extreme(FILE *o, fk_extreme e, const fk_frames *f) {
     fputs("(no verified sample)", o);
     return;
   }
-  fprintf(o, "%+.3f", e.value);
+  /* a value that prints as 0 prints as +0.000, whatever its sign */
+  fprintf(o, "%+.3f", fabs(e.value) < RES_G ? 0.0 : e.value);
   if (e.error >= RES_G) fprintf(o, " +- %.3f", e.error);
   fprintf(o, " g (s = %.1f m)", f->arclength[e.sample]);
 }
