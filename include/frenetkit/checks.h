@@ -97,7 +97,7 @@ fk_closure fk_frames_closure(const fk_frames *f);
 int fk_lift_closed(fk_quat q_first, fk_quat q_last);
 
 /* One row of the limits table (23.45): the frame at t by the same
- * numerical differentiation as everywhere (step fk_diff_auto_step at t). */
+ * numerical differentiation as everywhere (fk_step_jet at t, of size |t|). */
 typedef struct fk_limit_row {
   double t;
   double dN, dB;          /* |N(t) - N_inf|, |B(t) - B_inf| */

@@ -31,16 +31,32 @@
  * vector, Darboux vector and torsion, and degenerate = 1; the lift skips
  * them.
  *
- * Step: one step h for the whole curve, fk_diff_step of the median scale
- * over 17 pilot points. When h is at least four sample spacings, it is
- * rounded to a whole number k of spacings (within 1/7 of the chosen step)
- * and alpha is evaluated once per sample, on the samples extended by R k
- * past each end (R = fk_diff_half_width), kept in a ring of 2 R k + 1: the
- * stencils then consist of samples. Otherwise alpha is evaluated on each
- * stencil. Where the pilot scales differ by more than a factor of 4 (a curve
- * whose scale varies, e.g. the twisted cubic over a wide range) each sample
- * gets its own step, fk_diff_auto_step_in. Either way the step does not depend
- * on n. alpha is evaluated outside [t0, t1] by up to R h.
+ * Step (step.h, pilots.h): 17 pilots at the middles of equal parts of
+ * [t0, t1] each search for their best verified step, evaluating alpha only
+ * inside [t0, t1]. Where their steps agree within a factor 4, one step h
+ * serves the whole curve: their lower quartile (a smaller step costs only
+ * rounding). When h is at least seven sample spacings it is rounded to a
+ * whole, even number k of spacings (within 1/7) and alpha is evaluated once
+ * per sample, on the samples extended by R k past each end (R =
+ * fk_diff_half_width), kept in a ring of 2 R k + 1: the stencils and the
+ * check's midpoints then consist of samples. Otherwise alpha is evaluated on
+ * each stencil. Where the pilots disagree (a curve whose scale varies, the
+ * twisted cubic over a wide range), more pilots are placed where neighbours
+ * differ by more than a factor 2, and every sample searches its own step
+ * from above its neighbouring pilots'. Either way the step does not depend
+ * on n, nor on where t is: it is found, not assumed from a length scale.
+ *
+ * Verification: every sample's jet passes diff.h's check, or its step
+ * shrinks (fk_step_search from h / 2^(1/2)); a sample where no step
+ * verifies keeps its best attempt's values with unverified = 1 and
+ * curvature_error, torsion_error, tangent_error and frame_error = +inf.
+ *
+ * Where alpha is evaluated: on [t0 - R h, t1 + R h] (and at the midpoints
+ * of the stencils). Where alpha is not finite at a node past an end (a
+ * formula defined on [t0, t1] only, sqrt(1 - t) on [0, 1]), the stencils of
+ * the samples near that end are made one-sided, inside [t0, t1]. alpha must
+ * be finite on [t0, t1] itself: FK_ENONFINITE otherwise, with the t inside
+ * the range where it is not.
  *
  * Threads: the samples are split into contiguous chunks, one per online
  * processor (the environment variable FRENETKIT_THREADS, 1..64, overrides),
@@ -65,7 +81,7 @@
 typedef enum fk_step_mode {
   FK_STEP_GRID,      /* one h, stencils on the (extended) sample grid */
   FK_STEP_DIRECT,    /* one h, alpha evaluated on each stencil */
-  FK_STEP_PER_SAMPLE, /* fk_diff_auto_step_in at every sample */
+  FK_STEP_PER_SAMPLE, /* fk_step_search at every sample */
   FK_STEP_WINDOW      /* a sampled track (fk_frames_from_samples): fits on
                          windows of 2k + 1 samples */
 } fk_step_mode;
@@ -74,7 +90,7 @@ typedef struct fk_frames {
   size_t n;
   int order;
   fk_step_mode step_mode;
-  double step;        /* h; the median one for FK_STEP_PER_SAMPLE; for
+  double step;        /* h; the one at the middle for FK_STEP_PER_SAMPLE; for
                          FK_STEP_WINDOW the middle window's half-span */
   size_t grid_stride; /* k for FK_STEP_GRID and FK_STEP_WINDOW, else 0 */
   /* per sample (arrays of n) */

@@ -30,7 +30,7 @@
  *
  * Normals. N = x_u x x_v / |x_u x x_v|, the partial derivatives by the
  * toolkit's central differences (diff.h, order FK_SURFACE_DIFF_ORDER, step
- * fk_diff_auto_step, error bars from the jets); no hand-written derivative.
+ * fk_step_jet, error bars from the jets); no hand-written derivative.
  * For x = gamma(u) beta(v), differentiation being linear,
  *   x_u = sum_k beta_k(v) d/du[gamma(u) e_k],   x_v = gamma(u) beta'(v):
  * the three column curves u -> gamma(u) e_k = R[expA-quaternion of

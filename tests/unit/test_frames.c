@@ -258,10 +258,14 @@ static void test_viviani(void) {
   double a = 1.0;
   fk_frames f;
   CHECK(fk_frames_compute(c->alpha, &a, 0, 4 * FK_PI, 1000, 8, &f, NULL) == FK_OK);
+  /* (23.46), sign as derived, to the issue's 1e-10, which the analysis
+   * gives for any step up to 0.1: order 8's truncation of alpha' is
+   * (4!)^2 / 9! h^8 |alpha^(9)| = 1.6e-3 h^8 |alpha^(9)| with |alpha^(9)| <=
+   * 2^(1/2) (components of frequency 1, 1, 1/2), and |dT| <= 2 |e1| / |alpha'|
+   * with |alpha'| >= 1: 4.5e-11 at h = 0.1; rounding adds eps / h ~ 1e-14 */
+  CHECK(f.step <= 0.1);
   for (size_t i = 0; i < f.n; i++) {
     double t = f.t[i], s = sqrt(2.0) / sqrt(3 + cos(t));
-    /* (23.46), sign as derived; 1e-10 is the issue's bound (measured 1e-13:
-     * T's error is e1 / |alpha'| ~ 4e-13 / 1) */
     CHECK_NEAR(f.T[i].x, -s * sin(t), 1e-10);
     CHECK_NEAR(f.T[i].y, s * cos(t), 1e-10);
     CHECK_NEAR(f.T[i].z, s * cos(0.5 * t), 1e-10);

@@ -132,7 +132,7 @@ double fk_vqdiff(fk_quat p, fk_quat q);
 double fk_vmdiff(fk_mat3 A, fk_mat3 B);
 
 /* The Frenet frame of alpha at t, as the library computes it for one point
- * (order 8, fk_diff_auto_step, fk_diff_at, fk_frenet_from_jet): with its
+ * (order 8, fk_step_jet of size max(1, |t|), fk_frenet_from_jet): with its
  * error bars. Returns 0, or -1 if alpha is not finite there or the frame
  * is degenerate. */
 int fk_vframe_at(fk_alpha_fn alpha, const void *ctx, double t, fk_frenet *fr);
