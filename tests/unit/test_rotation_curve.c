@@ -131,7 +131,43 @@ static void test_axis(void) {
 
 /* Example (ii): delta(t) = R[u1] gamma(t) with gamma example (i) for
  * u = u2 x u1 (conj(u1) (u1 cos + u2 sin) = cos - (u1 x u2) sin); closed, and
- * in the same class as (i). On S2(pi) the sampled x must be continuous. */
+ * in the same class as (i). On S2(pi) the sampled x must be continuous.
+ *
+ * Tolerances, from the rounding of each route (eps = DBL_EPSILON = 2u; a
+ * libm cos, sin or atan2 within 1 ulp; entries of rotations <= 1):
+ *   input: the identities hold for orthonormal u1, u2. The vectors given
+ *     are so to d_in = |u1.u2| + ||u1| - 1| + ||u2| - 1|, computed here
+ *     (Gram-Schmidt loses accuracy as w nears u1: up to ~15 eps over
+ *     random w). |beta| = pi sqrt(1 + 2 cs u1.u2 + ...) then differs from
+ *     pi by <= pi d_in, and beta itself is formed (cos, sin, two products,
+ *     a sum, the factor pi, the norm) to <= 4 eps relative:
+ *       | |beta| - FK_PI | <= pi (d_in + 4 eps) = pi d_in + 12.6 eps;
+ *   trace R[q] = 4 a^2 / |q|^2 - 1 with a = cos(|beta|/2) ~ 1e-15, so only
+ *     rounding: each diagonal entry of (23.32) has <= 9 u (four squares,
+ *     three sums, the quotient, and |q|^2's own 4 u), their sum 2 u more:
+ *     3 * 9 u + 2 u = 29 u < TRACE_TOL = 16 eps;
+ *   delta against R[u1] expA[t u] (Rodrigues, (23.13)): q = expA-quaternion
+ *     of beta to ~4 u per component, R[q]'s entries (products of two
+ *     components, x 4) then ~16 u + 9 u of their own; each Rodrigues matrix
+ *     ~6 u per entry, their product adds 3 u and carries each factor's
+ *     error times a unit row: 2 sqrt3 6 u + 3 u ~ 24 u; and an angle or
+ *     axis off by pi d_in moves a rotation by <= 2 pi d_in:
+ *       <= 2 pi d_in + 49 u  ->  2 pi d_in + MATRIX_TOL (32 eps);
+ *   | |x| - FK_PI |: x = log of q has |x| = 2 atan2(|Im q|, |a|) = pi -
+ *     | |beta| - pi | to first order (a rotation by pi + e is one by pi - e),
+ *     plus atan2 and the doubling (2 eps) and |pi - FK_PI| (0.55 eps):
+ *       <= pi d_in + 15.2 eps  ->  pi d_in + NORM_TOL (16 eps);
+ *   |x - s beta|: where |beta| > pi, x is beta's antipode shortened to
+ *     2 pi - |beta|, so the norms differ by 2 | |beta| - pi |, plus the
+ *     axis's rounding (pi 2 u) and this test's own beta (4 eps relative,
+ *     12.6 eps): 2 (pi d_in + 12.6 eps) + 2 eps + 3.2 eps + 12.6 eps
+ *       <= 2 pi d_in + COPY_TOL (48 eps).
+ * Measured over 3000 random pairs: at most 1.5 eps, 9, 11 and 26 eps above
+ * the d_in terms. */
+#define TRACE_TOL (16 * EPS)
+#define MATRIX_TOL (32 * EPS)
+#define NORM_TOL (16 * EPS)
+#define COPY_TOL (48 * EPS)
 static void test_half_circle(void) {
   for (int trial = 0; trial < 4; trial++) {
     fk_vec3 u1 = trial == 0 ? fk_vec3_make(1, 0, 0) : fk_rng_unit_vec();
@@ -143,6 +179,8 @@ static void test_half_circle(void) {
     fk_rotcurve r = sample_family("half_circle", p, -FK_PI, FK_PI, n);
     fk_mat3 Ru1 = fk_so3_exp(fk_vec3_scale(u1, FK_PI));
     fk_vec3 u = fk_vec3_cross(u2, u1);
+    const double d_in = fabs(fk_vec3_dot(u1, u2)) + fabs(fk_vec3_norm(u1) - 1) +
+                        fabs(fk_vec3_norm(u2) - 1);
     double em = 0, enorm = 0, ecopy = 0, jump = 0;
     /* x_i = s beta(t_i) with ONE sign s: not flipping between antipodes */
     double s = fk_vec3_dot(r.x[0], fk_vec3_scale(u2, -FK_PI)) > 0 ? 1.0 : -1.0;
@@ -160,11 +198,11 @@ static void test_half_circle(void) {
       if (d > ecopy) ecopy = d;
       if (i > 0 && (d = fk_vec3_dist(r.x[i], r.x[i - 1])) > jump) jump = d;
       /* every delta(t) is a rotation by 180 degrees: tr = -1 (23.6) */
-      CHECK_NEAR(fk_mat3_trace(delta), -1, 1e-14);
+      CHECK_NEAR(fk_mat3_trace(delta), -1, TRACE_TOL);
     }
-    CHECK_NEAR(em, 0, 1e-14);
-    CHECK_NEAR(enorm, 0, 1e-13);
-    CHECK_NEAR(ecopy, 0, 1e-13);
+    CHECK_NEAR(em, 0, 2 * FK_PI * d_in + MATRIX_TOL);
+    CHECK_NEAR(enorm, 0, FK_PI * d_in + NORM_TOL);
+    CHECK_NEAR(ecopy, 0, 2 * FK_PI * d_in + COPY_TOL);
     CHECK(jump <= FK_PI * FK_PI / (double)(n - 1)); /* chord <= arc pi dt / 2 */
     CHECK(fk_rotcurve_closed(&r, 1e-14));
     CHECK(!fk_rotcurve_lift_closed(&r)); /* same class as example (i) */
