@@ -17,6 +17,29 @@
 
 static double mdiff(fk_mat3 A, fk_mat3 B) { return fk_mat3_max_abs(fk_mat3_sub(A, B)); }
 
+/* The error of fk_mat3_exp(A[x]) against fk_so3_exp(x), derived from the
+ * method (mat3_exp.h) for a skew A, whose exponentials are rotations: every
+ * intermediate matrix has 2-norm 1 and entries <= 1 (eps = 2u, a 3x3
+ * matrix has ||M||_2 <= ||M||_F <= 3 max|m_ij|).
+ *   Taylor sum of B = A / 2^s, ||B||_2 <= ||B||_inf <= 1/2, degree 16 by
+ *     Horner: its tail is ~2e-20 (header); the last step I + (B E) / 1
+ *     rounds each entry ~3 times (a 3-term product, the sum with I) on
+ *     entries <= e^(1/2), and each earlier step's error reaches it damped
+ *     by ||B|| / k <= 1/2, so entries are within ~1.5 eps and the 2-norm
+ *     error d_0 <= 4.5 eps.
+ *   Squaring E <- E E: with ||E||_2 = 1 the error carried in doubles,
+ *     ||(E + D)^2 - E^2|| <= 2 ||D|| (+ ||D||^2), and the product's own
+ *     rounding is <= gamma_3 (|E| |E|)_ij <= 3u = 1.5 eps per entry
+ *     (Cauchy-Schwarz: (|E| |E|)_ij <= 1 for orthogonal E), <= 4.5 eps in
+ *     2-norm. After s squarings:
+ *       d_s <= 2^s d_0 + (2^s - 1) 4.5 eps = (2^(s+1) - 1) 4.5 eps.
+ *   Rodrigues' own error: <= 8 eps per entry (so3.h).
+ * s = fk_mat3_exp_squarings(A) <= 4 for |x| <= pi (||A[x]||_inf, a row
+ * sum, is <= sqrt2 |x| <= 4.44 <= 2^4 / 2): at most 31 * 4.5 + 8 = 148 eps,
+ * 12.5 eps for s = 0. A worst case: the errors measured are ~10x
+ * smaller. */
+static double skew_exp_tol(int s) { return ((double)(2 << s) - 1) * 4.5 * EPS + 8 * EPS; }
+
 static fk_mat3 rand_mat(double r) {
   fk_mat3 A;
   int i, j;
@@ -66,10 +89,22 @@ int main(void) {
     CHECK_NEAR(mdiff(fk_mat3_exp(N), want), 0.0, 64 * EPS);
   }
 
-  /* skew: Rodrigues (23.13), |x| <= pi, within 16 eps (measured ~5 eps) */
-  for (k = 0; k < 10000; k++) {
-    fk_vec3 x = fk_vec3_scale(fk_rng_unit_vec(), fk_rng_uniform(0, FK_PI));
-    CHECK_NEAR(mdiff(fk_mat3_exp(fk_so3_skew(x)), fk_so3_exp(x)), 0.0, 16 * EPS);
+  /* skew: Rodrigues (23.13), |x| <= pi, within skew_exp_tol(s) */
+  {
+    double worst = 0, worst_tol = 0;
+    for (k = 0; k < 10000; k++) {
+      fk_vec3 x = fk_vec3_scale(fk_rng_unit_vec(), fk_rng_uniform(0, FK_PI));
+      A = fk_so3_skew(x);
+      const double d = mdiff(fk_mat3_exp(A), fk_so3_exp(x));
+      const double tol = skew_exp_tol(fk_mat3_exp_squarings(A));
+      CHECK_NEAR(d, 0.0, tol);
+      if (d / tol > worst / (worst_tol > 0 ? worst_tol : 1)) {
+        worst = d;
+        worst_tol = tol;
+      }
+    }
+    printf("exp A[x] against Rodrigues, |x| <= pi: worst %.1f eps (its bound %.1f eps)\n",
+           worst / EPS, worst_tol / EPS);
   }
 
   /* exp(A) exp(-A) = I and (23.9), random A in [-1,1]^9 */
