@@ -30,6 +30,7 @@
 #include <stdlib.h>
 
 #include "check.h"
+#include "exact_stencils.h"
 #include "frenetkit/curve.h"
 #include "frenetkit/frames.h"
 #include "frenetkit/rmf.h"
@@ -148,25 +149,113 @@ static void circle_jet(double t, const double *p, fk_vec3 d[4]) {
 }
 
 /* -(integral of tau |alpha'| dt over one period) mod 2 pi into (-pi, pi], by
- * the trapezoid rule with m nodes (periodic: geometric convergence). */
+ * the trapezoid rule with m nodes (periodic: geometric convergence), summed
+ * with compensation so that its rounding is that of the terms: each
+ * tau |alpha'| from the exact jet is within ~10 u of its value (a cross
+ * product, two norms, a dot product, a quotient), plus 2 u of the
+ * compensated sum: *rounding = 12 u (period / m) sum |tau v|. */
 static double minus_total_torsion(jet_fn jet, const double *p, double period, size_t m,
-                                  double *total, double *kappa_min) {
-  double sum = 0.0, kmin = INFINITY;
+                                  double *total, double *kappa_min, double *rounding) {
+  double sum = 0.0, comp = 0.0, abs_sum = 0.0, kmin = INFINITY;
   for (size_t j = 0; j < m; j++) {
     fk_vec3 x, T, N;
     double k, tau, v;
     unsigned char deg;
     frame_at(jet, p, period * (double)j / (double)m, &x, &T, &N, &k, &tau, &v, &deg);
-    sum += tau * v;
+    const double y = tau * v - comp, t = sum + y; /* Kahan */
+    comp = (t - sum) - y;
+    sum = t;
+    abs_sum += fabs(tau * v);
     kmin = fmin(kmin, k);
   }
   const double I = sum * period / (double)m;
   if (total) *total = I;
   if (kappa_min) *kappa_min = kmin;
+  if (rounding) *rounding = 6 * DBL_EPSILON * abs_sum * period / (double)m;
   double h = fmod(-I, 2 * FK_PI);
   if (h > FK_PI) h -= 2 * FK_PI;
   if (h <= -FK_PI) h += 2 * FK_PI;
   return h;
+}
+
+/* ---- the double reflection's error, derived ---------------------------------
+ * Truncation. One step of arclength h from exact points and tangents at s
+ * and s + h (the Frenet-Serret expansion at s, in sympy) turns the double
+ * reflection's r about T(s + h), relative to the exact RMF transport, by
+ *   delta = c5(s) h^5 + c5'(s) h^6 / 2 + O(h^7),
+ *   c5 = -(kappa^2 tau^3 + kappa kappa' tau' - kappa kappa'' tau
+ *          + 2 kappa'^2 tau) / 720                        (' = d/ds),
+ * that is by c5 at the step's midpoint, to O(h^7) (a 40-digit computation
+ * on the helix kappa = 1, tau = 1/2 gives delta / h^5 = -1/5760, as the
+ * formula). Summed over the steps, the r of a sampled curve, and so its
+ * holonomy and twist, are off by
+ *   E(n) = sum_i c5(mid_i) h_i^5,   h_i = arclength of step i,
+ * up to a relative O(h^2 / l^2) (l: 1 / max(kappa, |tau|)): fourth order,
+ * with the constant from the curve's own derivatives. On the circular
+ * helix c5 = -kappa^2 tau^3 / 720 at every step; on Viviani's curve the
+ * sum vanishes (sum of c5 |alpha'|^5 over the period: 1e-42 in 30 digits).
+ * Rounding. A step rounds r some 16 times (two reflections of a dot
+ * product, a scaling and a difference each; the projection and the
+ * normalisation), each by <= u relative, which turns r about T by as much;
+ * taken as independent (std u / sqrt3 each) a step's turn has std
+ * sqrt(16 / 3) u = 1.2 eps, n steps sqrt(n) 1.2 eps; RMF_ROUNDING allows
+ * 6 standard deviations of 2 eps per step. (The worst case, 16 u n, is 80x
+ * more at n = 4000 and not what rounding does; the chords' own errors,
+ * eps |x| / h in direction, move a step's turn by O(h) times that.) */
+#define RMF_REL_REMAINDER 0.05 /* the O(h^2 / l^2) above: checked <= 1/10 of it */
+static double rmf_rounding(size_t n) { return 6.0 * sqrt((double)n) * 2 * DBL_EPSILON; }
+
+/* kappa, tau, |alpha'| and d|alpha'|/dt at t from the exact jet. */
+static void frenet_scalars(jet_fn jet, const double *p, double t, double *k, double *tau,
+                           double *v, double *vt) {
+  fk_vec3 d[4];
+  jet(t, p, d);
+  const fk_vec3 c = fk_vec3_cross(d[1], d[2]);
+  const double cn = fk_vec3_norm(c);
+  *v = fk_vec3_norm(d[1]);
+  *k = cn / (*v * *v * *v);
+  *tau = fk_vec3_dot(c, d[3]) / (cn * cn);
+  *vt = fk_vec3_dot(d[1], d[2]) / *v;
+}
+
+/* c5 at t. kappa' , kappa'' and tau' from the closed-form kappa(t), tau(t)
+ * by this file's own central differences (exact_stencils.h, order 8, step
+ * 1/64): truncation ~h^8 |f^(9)| / 630 = 4e-18 |f^(9)|, rounding ~eps
+ * S_2 / h^2 = 6e-12 relative -- c5 is needed to ~1e-3. d/ds = (1/v) d/dt, so kappa'' =
+ * (kappa_tt - kappa_t v_t / v) / v^2. */
+#define C5_STEP (1.0 / 64)
+static double c5_at(jet_fn jet, const double *p, double t) {
+  const fk_exact_stencil *w1 = fk_exact_stencil_find(1, 4), *w2 = fk_exact_stencil_find(2, 4);
+  double kt = 0, ktt = 0, taut = 0, k, tau, v, vt;
+  for (int j = -4; j <= 4; j++) {
+    double kj, tj, vj, vtj;
+    frenet_scalars(jet, p, t + j * C5_STEP, &kj, &tj, &vj, &vtj);
+    kt += fk_exact_weight(w1, j) * kj / C5_STEP;
+    ktt += fk_exact_weight(w2, j) * kj / (C5_STEP * C5_STEP);
+    taut += fk_exact_weight(w1, j) * tj / C5_STEP;
+  }
+  frenet_scalars(jet, p, t, &k, &tau, &v, &vt);
+  const double k1 = kt / v, t1 = taut / v, k2 = (ktt - kt * vt / v) / (v * v);
+  return -(k * k * tau * tau * tau + k * k1 * t1 - k * k2 * tau + 2 * k1 * k1 * tau) / 720;
+}
+
+/* E(n) for the n samples of [t0, t1], h_i = |alpha'(mid)| dt (midpoint:
+ * relative O(dt^2)); *scale gets max h_i max(kappa, |tau|), for the
+ * remainder's check. */
+static double dr_truncation(jet_fn jet, const double *p, double t0, double t1, size_t n,
+                            double *scale) {
+  const double dt = (t1 - t0) / (double)(n - 1);
+  double E = 0;
+  *scale = 0;
+  for (size_t i = 0; i + 1 < n; i++) {
+    const double tm = t0 + ((double)i + 0.5) * dt;
+    double k, tau, v, vt;
+    frenet_scalars(jet, p, tm, &k, &tau, &v, &vt);
+    const double h = v * dt, h2 = h * h;
+    E += c5_at(jet, p, tm) * h2 * h2 * h;
+    *scale = fmax(*scale, h * fmax(k, fabs(tau)));
+  }
+  return E;
 }
 
 static double ang_diff(double a, double b) {
@@ -259,22 +348,32 @@ static double holonomy_of(jet_fn jet, const double *p, double t0, double period,
   return h;
 }
 
+/* The holonomy of n samples against -(total torsion): off by E(n) (the
+ * derived truncation) to within RMF_REL_REMAINDER |E(n)|, the rounding of
+ * n steps, that of -(total torsion) and fk_rmf_holonomy's few eps. */
 static void test_closed(const char *name, jet_fn jet, const double *p, double period,
-                        double t0, double tol_4000, int check_order) {
-  double total, kmin, total_half;
-  const double want = minus_total_torsion(jet, p, period, 20000, &total, &kmin);
-  minus_total_torsion(jet, p, period, 10000, &total_half, NULL);
+                        double t0) {
+  double total, kmin, total_half, want_round, half_round;
+  const double want = minus_total_torsion(jet, p, period, 20000, &total, &kmin, &want_round);
+  minus_total_torsion(jet, p, period, 10000, &total_half, NULL, &half_round);
   printf("%s: total torsion %.17g (%.1e from half the nodes), min kappa %.3g, "
          "holonomy %.17g\n",
          name, total, fabs(total - total_half), kmin, want);
   CHECK(kmin > 0.0); /* the Frenet frame exists all the way round */
-  CHECK(fabs(total - total_half) <= 1e-12);
-  const double e1 = fabs(ang_diff(holonomy_of(jet, p, t0, period, 2000), want));
-  const double e2 = fabs(ang_diff(holonomy_of(jet, p, t0, period, 4000), want));
-  printf("%s: holonomy error %.3e (n = 2000), %.3e (n = 4000)\n", name, e1, e2);
-  CHECK(e2 <= tol_4000);
-  CHECK(e1 <= 20 * tol_4000);
-  if (check_order) CHECK(e1 / e2 > 12 && e1 / e2 < 20); /* fourth order */
+  /* the trapezoid rule on an entire periodic integrand: 10^4 nodes are
+   * exact but for rounding, so the two sums differ by their rounding */
+  CHECK_NEAR(total, total_half, want_round + half_round);
+  for (size_t n = 1000; n <= 4000; n *= 2) {
+    double scale;
+    const double e = ang_diff(holonomy_of(jet, p, t0, period, n), want);
+    const double E = dr_truncation(jet, p, t0, t0 + period, n, &scale);
+    const double tol = RMF_REL_REMAINDER * fabs(E) + rmf_rounding(n) + want_round +
+                       8 * DBL_EPSILON;
+    printf("%s: n = %zu: holonomy error %.4e, derived %.4e (bound on the difference %.1e)\n",
+           name, n, e, E, tol);
+    CHECK(scale * scale <= 0.1 * RMF_REL_REMAINDER); /* the remainder's premise */
+    CHECK_NEAR(e, E, tol);
+  }
 }
 
 /* ---- RMF and twist across an inflection ----------------------------------- */
@@ -424,6 +523,53 @@ static void test_inflections(void) {
   CHECK(fk_find_inflections(NULL, NULL, NULL, NULL, NULL, 5, inf, 4) == 0);
 }
 
+/* ---- the helix (cos t, sin t, t/2) in closed form, and one reference step --- */
+
+#define HELIX_W 1.1180339887498948482 /* |alpha'| = sqrt(1 + 1/4) */
+#define HELIX_KAPPA 0.8               /* 1 / 1.25 */
+#define HELIX_TAU 0.4                 /* 0.5 / 1.25 */
+
+static fk_vec3 helix_T(double t) { return fk_vec3_scale((fk_vec3){-sin(t), cos(t), 0.5}, 1 / HELIX_W); }
+static fk_vec3 helix_N(double t) { return (fk_vec3){-cos(t), -sin(t), 0}; }
+/* The exact RMF from r(0) = N(0): its angle to N about T is theta = tau s
+ * (rmf.h), so r = cos(tau s) N - sin(tau s) B, s = |alpha'| t. */
+static fk_vec3 helix_rmf(double t) {
+  const double th = HELIX_TAU * HELIX_W * t;
+  const fk_vec3 T = helix_T(t), N = helix_N(t), B = fk_vec3_cross(T, N);
+  return fk_vec3_sub(fk_vec3_scale(N, cos(th)), fk_vec3_scale(B, sin(th)));
+}
+
+/* The signed angle from a to b about the unit T. */
+static double angle_about(fk_vec3 T, fk_vec3 a, fk_vec3 b) {
+  return atan2(fk_vec3_dot(T, fk_vec3_cross(a, b)), fk_vec3_dot(a, b));
+}
+
+/* v turned by phi about the unit axis k (Rodrigues). */
+static fk_vec3 turn_about(fk_vec3 k, double phi, fk_vec3 v) {
+  return fk_vec3_add(fk_vec3_add(fk_vec3_scale(v, cos(phi)), fk_vec3_scale(fk_vec3_cross(k, v), sin(phi))),
+                     fk_vec3_scale(k, fk_vec3_dot(k, v) * (1 - cos(phi))));
+}
+
+/* One double-reflection step as Wang, Juttler, Zheng and Liu (2008) write
+ * it, with unnormalised reflection vectors: written here independently of
+ * rmf.c, as a reference. */
+static fk_vec3 reference_step(fk_vec3 x0, fk_vec3 x1, fk_vec3 t0, fk_vec3 t1, fk_vec3 r0) {
+  const fk_vec3 v1 = fk_vec3_sub(x1, x0);
+  const double c1 = fk_vec3_dot(v1, v1);
+  const fk_vec3 rL = fk_vec3_sub(r0, fk_vec3_scale(v1, 2 / c1 * fk_vec3_dot(v1, r0)));
+  const fk_vec3 tL = fk_vec3_sub(t0, fk_vec3_scale(v1, 2 / c1 * fk_vec3_dot(v1, t0)));
+  const fk_vec3 v2 = fk_vec3_sub(t1, tL);
+  const double c2 = fk_vec3_dot(v2, v2);
+  return fk_vec3_sub(rL, fk_vec3_scale(v2, 2 / c2 * fk_vec3_dot(v2, rL)));
+}
+
+/* The helix's RMF truncation after m steps of arclength h: m |c5| h^5,
+ * c5 = -kappa^2 tau^3 / 720 (the derivation above; kappa, tau constant). */
+static double helix_dr_truncation(size_t m, double h) {
+  return (double)m * HELIX_KAPPA * HELIX_KAPPA * HELIX_TAU * HELIX_TAU * HELIX_TAU / 720 *
+         h * h * h * h * h;
+}
+
 /* ---- edge behaviour ------------------------------------------------------- */
 
 static void test_edges(void) {
@@ -460,9 +606,12 @@ static void test_edges(void) {
     for (size_t i = 0; i < S.n; i++) T3[i] = fk_vec3_scale(S.T[i], 1.0 + (double)i);
     const fk_vec3 r0 = fk_vec3_add(fk_vec3_scale(S.N[0], 4.0), fk_vec3_scale(S.T[0], -2.5));
     CHECK(fk_rmf_compute(S.x, T3, S.n, r0, r, s) == FK_OK);
+    /* the same steps on tangents normalised from other lengths (~u
+     * apart) and an r0 projected from another vector: rounding apart,
+     * RMF_ROUNDING over the samples */
     double d = 0;
     for (size_t i = 0; i < S.n; i++) d = fmax(d, fk_vec3_dist(r[i], S.r[i]));
-    CHECK(d <= 1e-14);
+    CHECK(d <= rmf_rounding(S.n));
     free(T3);
   }
   /* a repeated sample (c1 = 0) changes nothing: the tangents agree there */
@@ -474,7 +623,7 @@ static void test_edges(void) {
     }
     CHECK(fk_rmf_compute(x2, T2, 201, S.N[0], r, s) == FK_OK);
     CHECK(fk_vec3_dist(r[77], r[78]) <= 2 * DBL_EPSILON); /* renormalised */
-    CHECK(fk_vec3_dist(r[200], S.r[199]) <= 1e-14);
+    CHECK(fk_vec3_dist(r[200], S.r[199]) <= rmf_rounding(201));
   }
   /* a coincident point where the tangent turns (a corner): carried by the
    * smallest rotation, so r stays normal to the new tangent and unit */
@@ -490,25 +639,61 @@ static void test_edges(void) {
     CHECK(fk_vec3_dist(r[2], (fk_vec3){0, 1, 0}) == 0.0);
   }
   /* zero tangents (alpha' = 0): carried from the sample before; leading
-   * zeros take the first tangent. The frame stays orthonormal and close to
-   * the one with every tangent: the carried tangent is off by ~kappa h
-   * (h = 0.035 here, kappa = 0.8), so the error is first order near the gap
-   * (measured 4.7e-3, from the two leading zeros) instead of h^4. */
+   * zeros take the first tangent. What that does, derived:
+   *   a step whose two tangents are equal is the identity: v2 = t - tL =
+   *     2 (u1.t) u1, so the second reflection undoes the first;
+   *   so r[0] = r[1] = r[2] = P, N(0) projected normal to T(2); the full
+   *     run has r_full[2] = the RMF from N(0), which the closed form gives
+   *     to within the truncation; they differ by psi_lead about T(2), and
+   *     both are carried by the same steps to sample 99, which keep the
+   *     angle (a rotation taking T_i to T_i+1 conjugates one about T_i
+   *     into the same about T_i+1): |r - r_full| = 2 |sin(psi_lead / 2)|;
+   *   r[100] = r[99] (an identity step), against r_full[100] (normal to
+   *     T100, not T99: the largest difference, ~kappa h |r . N|);
+   *   r[101] = one step from (x100, T99) to (x101, T101) (reference_step),
+   *     off r_full[101] by psi_after, kept to the end.
+   * The closed form stands in for r_full up to the full run's truncation,
+   * 199 |c5| h^5 = 6e-10 (helix_dr_truncation), twice (prediction and
+   * run), and both for rounding (RMF_ROUNDING, 16 eps for the steps and
+   * angles here). Orthogonality: r is projected normal to its tangent and
+   * normalised, so r . T is that projection's residual and the norms'
+   * rounding (~4 u) and T's own (2 u): 4 eps. */
   {
     fk_vec3 T2[200];
     for (size_t i = 0; i < 200; i++) T2[i] = S.T[i];
     T2[0] = T2[1] = T2[100] = (fk_vec3){0, 0, 0};
     CHECK(fk_rmf_compute(S.x, T2, 200, S.N[0], r, s) == FK_OK);
-    CHECK(fk_vec3_dot(r[0], S.T[2]) <= 2 * DBL_EPSILON);
-    CHECK(fk_vec3_dist(r[100], r[99]) <= 1e-14 + fk_vec3_dist(S.r[100], S.r[99]));
+    CHECK(fabs(fk_vec3_dot(r[0], S.T[2])) <= 4 * DBL_EPSILON);
+    /* the identity step: two reflections in u1 (2 x 6 u) and the
+     * projection and normalisation (8 u): 10 eps */
+    CHECK(fk_vec3_dist(r[100], r[99]) <= 10 * DBL_EPSILON);
+    fk_vec3 P;
+    fk_vec3_unit(fk_vec3_sub(S.N[0], fk_vec3_scale(S.T[2], fk_vec3_dot(S.N[0], S.T[2]))), &P);
+    const double psi_lead = angle_about(S.T[2], helix_rmf(S.t[2]), P);
+    const fk_vec3 r99 = turn_about(S.T[99], psi_lead, helix_rmf(S.t[99]));
+    const fk_vec3 r101 = reference_step(S.x[100], S.x[101], S.T[99], S.T[101], r99);
+    const double psi_after = angle_about(S.T[101], helix_rmf(S.t[101]), r101);
+    const double tol = 2 * helix_dr_truncation(199, HELIX_W * (S.t[1] - S.t[0])) +
+                       rmf_rounding(200) + 16 * DBL_EPSILON;
     double d = 0, o = 0;
+    size_t bad = 0;
     for (size_t i = 2; i < 200; i++) {
-      d = fmax(d, fk_vec3_dist(r[i], S.r[i]));
+      const double got = fk_vec3_dist(r[i], S.r[i]);
+      const double want = i < 100 ? 2 * fabs(sin(psi_lead / 2))
+                          : i == 100 ? fk_vec3_dist(r99, helix_rmf(S.t[100]))
+                                     : 2 * fabs(sin(psi_after / 2));
+      if (!(fabs(got - want) <= tol)) {
+        if (!bad) CHECK_NEAR(got, want, tol);
+        bad++;
+      }
+      d = fmax(d, got);
       if (i != 100) o = fmax(o, fabs(fk_vec3_dot(r[i], S.T[i])));
     }
-    printf("zero tangents at samples 0, 1, 100: max |r - r_full| = %.2e\n", d);
+    printf("zero tangents at samples 0, 1, 100: |r - r_full| as derived at every sample "
+           "(psi_lead %.3e, psi_after %.3e, the largest %.3e at sample 100, whose r is still "
+           "normal to T99; bound on the difference %.1e)\n", psi_lead, psi_after, d, tol);
+    CHECK(bad == 0);
     CHECK(o <= 4 * DBL_EPSILON);
-    CHECK(d <= 1e-2);
   }
   /* holonomy */
   {
@@ -523,12 +708,19 @@ static void test_edges(void) {
     CHECK(isnan(fk_rmf_holonomy(z, x, z, z)));
     CHECK(isnan(fk_rmf_holonomy(z, x, fk_vec3_neg(z), x)));
     CHECK(isnan(fk_rmf_holonomy((fk_vec3){0, 0, 0}, x, z, x)));
-    /* an end tangent off by 1e-4 rad about x: ra carried with it moves the
-     * angle by O(1e-8) only */
+    /* an end tangent off by d = 1e-4 rad about x. rt is ra turned with
+     * the tangent (R_x(d)), and the smallest rotation taking zt back to z
+     * is R_x(-d): carried back exactly, so the angle is a but for
+     * rounding (cos d, sin d and the products: ~3 u per component; the
+     * carrying, with k = zt x z of size d: ~3 u; atan2: 1 ulp): 4 eps. An
+     * rn left where it is, ra itself, is carried to R_x(-d) ra =
+     * (cos a, sin a cos d, -sin a sin d), whose part normal to z makes the
+     * angle atan2(sin a cos d, cos a) = a - O(d^2) (rmf.h's O(delta^2)). */
     const double d = 1e-4;
     const fk_vec3 zt = {0, -sin(d), cos(d)};
     const fk_vec3 rt = {cos(a), sin(a) * cos(d), sin(a) * sin(d)}; /* ra turned with z */
-    CHECK_NEAR(fk_rmf_holonomy(z, x, zt, rt), a, 1e-8);
+    CHECK_NEAR(fk_rmf_holonomy(z, x, zt, rt), a, 4 * DBL_EPSILON);
+    CHECK_NEAR(fk_rmf_holonomy(z, x, zt, ra), atan2(sin(a) * cos(d), cos(a)), 4 * DBL_EPSILON);
   }
   /* twist: NULL-safe, zeros where degenerate */
   {
@@ -537,27 +729,70 @@ static void test_edges(void) {
     CHECK(tw[0] == 5);
     unsigned char deg[3] = {0, 1, 0};
     fk_rmf_twist(S.T, S.N, S.r, deg, 3, tw);
-    CHECK(tw[1] == 0.0 && fabs(tw[0]) <= 1e-15 && fabs(tw[2]) < 0.1);
+    /* theta_0: r[0] is N(0) projected and normalised (N(0) . T(0) ~ u): a
+     * few u from N(0), and atan2 of it: 4 eps. theta_2 = tau s(t_2) (the
+     * helix) to two steps' truncation, their rounding and the angle's. */
+    CHECK(tw[1] == 0.0);
+    CHECK_NEAR(tw[0], 0.0, 4 * DBL_EPSILON);
+    CHECK_NEAR(tw[2], HELIX_TAU * HELIX_W * S.t[2],
+               helix_dr_truncation(2, HELIX_W * S.t[1]) + rmf_rounding(2) + 4 * DBL_EPSILON);
   }
   samples_free(&S);
 }
 
 /* ---- the pipeline: fk_frames_compute's output ---------------------------- */
 
+/* What the RMF of computed frames can be off by, in angle about T, at the
+ * end of n samples, beyond its own truncation and rounding: the start r0 =
+ * N[0] is off by the frame's bars at 0 (fe0 + te0); a tangent off by dT at
+ * an inner sample changes the turn of its two steps by the area it adds
+ * to the tangents' path on the sphere, <= |dT| kappa (2 h), so all of them
+ * by <= 2 max te integral kappa ds; the end tangent's own error tilts r
+ * by <= te_end. The frames' bars (frame_error >= |dN|, |dB|,
+ * tangent_error >= |dT|, checked honest in test_frames) are the inputs'
+ * error bounds here. */
+static double rmf_input_error(const fk_frames *f, double kappa_length) {
+  double te = 0;
+  for (size_t i = 0; i < f->n; i++) te = fmax(te, f->tangent_error[i]);
+  return f->frame_error[0] + f->tangent_error[0] + 2 * te * kappa_length +
+         f->tangent_error[f->n - 1];
+}
+
+/* integral of kappa ds over [t0, t1] from the exact jet (midpoints). */
+static double kappa_length(jet_fn jet, const double *p, double t0, double t1, size_t m) {
+  double sum = 0;
+  for (size_t i = 0; i < m; i++) {
+    double k, tau, v, vt;
+    frenet_scalars(jet, p, t0 + (t1 - t0) * ((double)i + 0.5) / (double)m, &k, &tau, &v, &vt);
+    sum += k * v;
+  }
+  return sum * (t1 - t0) / (double)m;
+}
+
 static void test_pipeline(void) {
   const fk_curve *c = fk_catalog_find("helix");
   double p[FK_CURVE_MAX_PARAMS];
   fk_curve_default_params(c, p);
-  const double a = p[0], cc = p[2], tau = cc / (a * a + cc * cc);
+  const double a = p[0], cc = p[2], tau = cc / (a * a + cc * cc), w = sqrt(a * a + cc * cc);
+  CHECK(a == 1 && p[1] == 1 && cc == 0.5); /* the closed forms above */
   fk_frames f;
-  CHECK(fk_frames_compute(c->alpha, p, 0, 4 * FK_PI, 4000, 8, &f, NULL) == FK_OK);
+  const size_t n = 4000;
+  CHECK(fk_frames_compute(c->alpha, p, 0, 4 * FK_PI, n, 8, &f, NULL) == FK_OK);
   fk_vec3 *r = malloc(f.n * sizeof *r);
   double *tw = malloc(f.n * sizeof *tw);
   CHECK(fk_rmf_compute(f.point, f.T, f.n, f.N[0], r, NULL) == FK_OK);
   fk_rmf_twist(f.T, f.N, r, f.degenerate, f.n, tw);
-  const double slope = (tw[f.n - 1] - tw[0]) / (f.arclength[f.n - 1] - f.arclength[0]);
-  printf("pipeline helix: twist slope %.17g (tau %.17g)\n", slope, tau);
-  CHECK_NEAR(slope, tau, 1e-6);
+  /* theta = tau s: the slope over the exact arclength s = |alpha'| t; each
+   * end's theta is off by N's bar and r's error (rmf_input_error, the
+   * truncation, the rounding) */
+  const double len = w * (f.t[f.n - 1] - f.t[0]);
+  const double slope = (tw[f.n - 1] - tw[0]) / len;
+  const double tol = (f.frame_error[0] + f.frame_error[f.n - 1] +
+                      rmf_input_error(&f, HELIX_KAPPA * len) +
+                      helix_dr_truncation(n - 1, w * (f.t[1] - f.t[0])) + rmf_rounding(n) +
+                      8 * DBL_EPSILON) / len;
+  printf("pipeline helix: twist slope %.17g (tau %.17g; bound %.1e)\n", slope, tau, tol);
+  CHECK_NEAR(slope, tau, tol);
   fk_inflection inf[1];
   CHECK(fk_find_inflections(f.t, f.curvature, f.curvature_error, f.N, f.degenerate, f.n, inf,
                             1) == 0);
@@ -566,12 +801,18 @@ static void test_pipeline(void) {
 
   c = fk_catalog_find("viviani");
   fk_curve_default_params(c, p);
-  CHECK(fk_frames_compute(c->alpha, p, 0, 4 * FK_PI, 4000, 8, &f, NULL) == FK_OK);
+  CHECK(p[0] == 1); /* viviani_jet's a */
+  CHECK(fk_frames_compute(c->alpha, p, 0, 4 * FK_PI, n, 8, &f, NULL) == FK_OK);
   r = malloc(f.n * sizeof *r);
   CHECK(fk_rmf_compute(f.point, f.T, f.n, f.N[0], r, NULL) == FK_OK);
   const double h = fk_rmf_holonomy(f.T[0], r[0], f.T[f.n - 1], r[f.n - 1]);
-  printf("pipeline viviani: holonomy %.3e\n", h);
-  CHECK_NEAR(h, 0.0, 1e-6);
+  double scale;
+  const double E = dr_truncation(viviani_jet, p, 0, 4 * FK_PI, n, &scale);
+  const double htol = fabs(E) * (1 + RMF_REL_REMAINDER) +
+                      rmf_input_error(&f, kappa_length(viviani_jet, p, 0, 4 * FK_PI, 4000)) +
+                      rmf_rounding(n) + 8 * DBL_EPSILON;
+  printf("pipeline viviani: holonomy %.3e (bound %.1e)\n", h, htol);
+  CHECK_NEAR(h, 0.0, htol);
   CHECK(fk_find_inflections(f.t, f.curvature, f.curvature_error, f.N, f.degenerate, f.n, inf,
                             1) == 0);
   free(r);
@@ -582,15 +823,12 @@ int main(void) {
   test_circle();
   test_helix();
   const double pv[1] = {1.0};
-  /* Viviani: the computed holonomy is 0 to rounding at n = 2000 and 4000
-   * (measured 1e-15 to 4e-15), also when the samples start at t = 1, off
-   * the curve's symmetry about t = 0, so the truncation error does not
-   * show and no order can be checked there; tolerance 1e-13, ~25x.
-   * The trefoil: 4.6e-12 and 2.9e-13 measured, a ratio of 15.9;
-   * tolerance 1e-11, ~30x. */
-  test_closed("viviani", viviani_jet, pv, 4 * FK_PI, 0, 1e-13, 0);
-  test_closed("viviani from t = 1", viviani_jet, pv, 4 * FK_PI, 1, 1e-13, 0);
-  test_closed("trefoil", trefoil_jet, NULL, 2 * FK_PI, 0, 1e-11, 1);
+  /* Viviani's holonomy is 0 and so is its derived truncation (also from
+   * t = 1, off the curve's symmetry about t = 0): rounding alone. The
+   * trefoil's is not: its error is the derived E(n), 4th order. */
+  test_closed("viviani", viviani_jet, pv, 4 * FK_PI, 0);
+  test_closed("viviani from t = 1", viviani_jet, pv, 4 * FK_PI, 1);
+  test_closed("trefoil", trefoil_jet, NULL, 2 * FK_PI, 0);
   test_rmf_across_inflection();
   test_inflections();
   test_edges();
