@@ -88,13 +88,13 @@ static void exact_norms(int m, int order, double *np, double *nd) {
  * roots, here and in diff.c, and the bar's two products add ~20 eps:
  * 128 eps relative. Dropping the term changes the gain by 7% to 145%. */
 static void test_gain_is_exact(void) {
-  const fk_vec3 zero[2 * FK_DIFF_MAX_HALF_WIDTH + 1] = {{0, 0, 0}};
+  const fk_vec3 zero[FK_DIFF_MAX_FINE] = {{0, 0, 0}};
   for (int order = 2; order <= 8; order += 2) {
     fk_diff d;
     CHECK(fk_diff_init(&d, order) == 0);
     fk_jet jet;
-    fk_diff_apply(&d, zero + fk_diff_half_width(&d), 1, NULL, 0.0, 1.0, &jet);
-    fk_diff_bound(&d, &jet, (fk_vec3){1, 1, 1});
+    fk_diff_apply(&d, zero + 2 * fk_diff_half_width(&d), NULL, 0.0, 1.0, &jet);
+    fk_diff_bound(&d, &jet, (fk_vec3){1, 1, 1}, (fk_vec3){1, 1, 1});
     for (int m = 1; m <= 3; m++) {
       double np, nd;
       exact_norms(m, order, &np, &nd);
@@ -176,18 +176,23 @@ static void test_estimate_noise_needs_the_term(void) {
   for (int blk = 0; blk < BLOCKS; blk++) {
     fk_jet jets[BLOCK];
     for (int i = 0; i < BLOCK; i++) {
-      fk_vec3 f[2 * FK_DIFF_MAX_HALF_WIDTH + 1];
-      for (int j = 0; j < n; j++) {
-        const double p = P(a, b, (j - R) * h);
+      /* the stencil's nodes and the check's midpoints (diff.h: fine nodes
+       * i h / 2, even |i| <= 2 R, odd |i| <= R) */
+      fk_vec3 f[FK_DIFF_MAX_FINE] = {{0, 0, 0}};
+      for (int j = 0; j < 4 * R + 1; j++) {
+        const int q = j - 2 * R;
+        if (q % 2 && (q > R || q < -R)) continue;
+        const double p = P(a, b, q * 0.5 * h);
         f[j].x = sgn[0] * p + fk_rng_uniform(-half, half);
         f[j].y = sgn[1] * p + fk_rng_uniform(-half, half);
         f[j].z = sgn[2] * p + fk_rng_uniform(-half, half);
       }
-      fk_diff_apply(&d, f + R, 1, NULL, 0.0, h, &jets[i]);
+      fk_diff_apply(&d, f + 2 * R, NULL, 0.0, h, &jets[i]);
     }
     const fk_vec3 pooled = fk_diff_pool_noise(jets, BLOCK);
+    const fk_vec3 pooled_half = fk_diff_pool_noise_half(jets, BLOCK);
     for (int i = 0; i < BLOCK; i++) {
-      fk_diff_bound(&d, &jets[i], pooled);
+      fk_diff_bound(&d, &jets[i], pooled, pooled_half);
       K = jets[i].err[0].x / pooled.x;
       const double got[3] = {jets[i].d[m].x, jets[i].d[m].y, jets[i].d[m].z};
       const double bar[3] = {jets[i].err[m].x, jets[i].err[m].y, jets[i].err[m].z};

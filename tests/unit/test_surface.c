@@ -15,6 +15,7 @@
 #include "frenetkit/quat.h"
 #include "frenetkit/rotation_curve.h"
 #include "frenetkit/so3.h"
+#include "frenetkit/step.h"
 #include "frenetkit/surface.h"
 #include "frenetkit/vec3.h"
 
@@ -72,7 +73,7 @@ static fk_vec3 rotated_sine(double u, double v, const void *ctx) {
 /* ---- what the differences can be off by -----------------------------------
  * surface.c takes each tangent as D_h f = (1/h) sum_j w_j f(t + j h), the
  * first-derivative stencil of order p = FK_SURFACE_DIFF_ORDER on -r..r
- * (r = p/2; the weights from exact_stencils.h), at h = fk_diff_auto_step of
+ * (r = p/2; the weights from exact_stencils.h), at h = the library's step of
  * the curve differentiated; the steps are recomputed here from the same
  * functions. Errors are vector norms; eps = 2u. */
 
@@ -168,6 +169,12 @@ static double gamma_fd_truncation(double d, fk_vec3 b) {
 #define MATRIX_ROUTE_EPS (27 * EPS)
 #define BETA_EPS (2 * EPS)
 
+/* The step surface.c's deriv1 takes at t: fk_step_jet of size max(1, |t|). */
+static double library_step(fk_alpha_fn f, const void *ctx, double t) {
+  fk_jet j;
+  return fk_step_jet(&g_diff, f, ctx, t, fabs(t) > 1 ? fabs(t) : 1, &j) >= 0 ? j.h : NAN;
+}
+
 /* u -> gamma(u) e_k, surface.c's column curve, for its step. */
 typedef struct column_ctx { int k; } column_ctx;
 static fk_vec3 column_curve(double u, const void *ctx) {
@@ -176,7 +183,7 @@ static fk_vec3 column_curve(double u, const void *ctx) {
 }
 static double column_step(double u, int k) {
   const column_ctx c = {k};
-  return fk_diff_auto_step(&g_diff, column_curve, &c, u);
+  return library_step(column_curve, &c, u);
 }
 
 /* A chart with one parameter fixed, as surface.c's slices, for their steps. */
@@ -191,11 +198,11 @@ static fk_vec3 slice_v(double v, const void *ctx) {
 }
 static double slice_u_step(fk_surface_fn f, double u, double v) {
   const slice_ctx c = {f, v};
-  return fk_diff_auto_step(&g_diff, slice_u, &c, u);
+  return library_step(slice_u, &c, u);
 }
 static double slice_v_step(fk_surface_fn f, double u, double v) {
   const slice_ctx c = {f, u};
-  return fk_diff_auto_step(&g_diff, slice_v, &c, v);
+  return library_step(slice_v, &c, v);
 }
 
 /* The normal from tangents with errors <= eu, ev: n' - n = du x xv' +
@@ -341,7 +348,7 @@ static double helix_speed(double v) { (void)v; return sqrt(125.0); }
 
 /* Figure 23.9, column route. */
 static tangent_err route_23_9_columns(const fk_surface *s, size_t i, size_t j) {
-  const double v = s->v[j], h = fk_diff_auto_step(&g_diff, helix_5_10, NULL, v);
+  const double v = s->v[j], h = library_step(helix_5_10, NULL, v);
   return (tangent_err){column_route_eu(s->u[i], helix_5_10(v, NULL)),
                        helix_d_err(v, h) + QUAT_ROUTE_EPS * helix_speed(v)};
 }
