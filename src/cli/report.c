@@ -117,7 +117,8 @@ int fk_report_write_json(const fk_report *r, const char *path) {
           !r->closure.rotation_closed || !r->closure.lift_defined ? "null"
           : r->closure.lift_closed                                 ? "true"
                                                                    : "false");
-  fprintf(o, "  \"degenerate_samples\": %zu", f->degenerate_count);
+  fprintf(o, "  \"degenerate_samples\": %zu,\n  \"unverified_samples\": %zu", f->degenerate_count,
+          f->unverified_count);
   if (r->rmf) {
     fputs(",\n  \"rmf\": {\"holonomy\": ", o);
     fk_json_num(o, r->rmf->holonomy); /* null where the tangent does not return */
@@ -244,6 +245,9 @@ void fk_report_print_summary(const fk_report *r, FILE *out) {
                 ? "closes: the rotation curve is null-homotopic"
                 : "ends at -q: the rotation curve is not null-homotopic");
   fprintf(out, "  degenerate samples %zu\n", f->degenerate_count);
+  if (f->unverified_count) /* diff.h's check failed at every step tried there */
+    fprintf(out, "  unverified %zu samples: no difference step could be verified there; their "
+                 "bars are infinite (array unverified)\n", f->unverified_count);
   if (r->rmf) {
     if (r->rmf->closed)
       fprintf(out, "  RMF        holonomy %.12g rad\n", r->rmf->holonomy);
