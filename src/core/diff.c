@@ -95,6 +95,13 @@ int fk_diff_init(fk_diff *d, int order) {
 
 int fk_diff_half_width(const fk_diff *d) { return d->half_width; }
 
+/* The sums of one stencil, unscaled: a[m][k][c] for derivative m + 1,
+ * order p + 2k, component c, and the 2R-th difference nu[c]. */
+typedef struct stencil_sums {
+  double a[3][2][3];
+  double nu[3];
+} stencil_sums;
+
 /* The nodes are t + j h rounded: alpha was evaluated at t + j h + e_j, and
  * e_j (half an ulp of t, pseudo-random in j but not independent: on some
  * stencils it has the shape of j^3 and passes through every difference as a
@@ -104,172 +111,121 @@ int fk_diff_half_width(const fk_diff *d) { return d->half_width; }
  * sum (and from the probe). What is left is O((j h)^3 |alpha^(4)| e_j); the
  * second-order term matters far from t = 0 (at t = 1e4, e_j ~ 1e-12, and
  * (j h)^2 / 2 ~ 0.3 at order 8's steps: without it the probe sees 1e-13 of
- * node rounding where the values' own noise is 1e-16). The weights' symmetry halves the sums: with e+_j = e_j +
- * e_-j and e-_j = e_j - e_-j (j >= 1), an odd stencil has sum w e =
- * sum w_j e-_j and sum w e j = sum w_j j e+_j, an even one the reverse (plus
- * its centre). a[m][k] are the unscaled sums of derivative m + 1, order
- * p + 2k, per component; e[2 j] is node j's error (the fine layout). */
-static void remove_node_error(const fk_diff *d, const double *e, double h,
-                              double *a[3][2], double nu[3]) {
-  const int R = d->half_width;
-  /* per packed stencil (pack's order: odd, odd, even, even, odd, odd,
-   * even): sum w e and sum w e j */
-  const double *W0 = d->pack[0];
-  double s0[7] = {0, 0, W0[2] * e[0], W0[3] * e[0], 0, 0, W0[6] * e[0]};
-  double s1[7] = {0, 0, 0, 0, 0, 0, 0}, s2[7] = {0, 0, 0, 0, 0, 0, 0};
-  for (int j = 1; j <= R; j++) {
-    const double ep = e[2 * j] + e[-2 * j], em = e[2 * j] - e[-2 * j];
-    const double jep = j * ep, jem = j * em, jjep = j * jep, jjem = j * jem, *W = d->pack[j];
-    for (int k = 0; k < 7; k++) {
+ * node rounding where the values' own noise is 1e-16). The weights'
+ * symmetry halves the sums: with e+_j = e_j + e_-j and e-_j = e_j - e_-j
+ * (j >= 1), an odd stencil has sum w e = sum w_j e-_j and sum w e j =
+ * sum w_j j e+_j, an even one the reverse (its centre has e_0 = 0: the node
+ * t itself is exact). */
+static void remove_node_error(const fk_diff *d, const double *e, int stride, double h,
+                              stencil_sums *s) {
+  double s0[7] = {0}, s1[7] = {0}, s2[7] = {0}; /* sum w e j^k per packed stencil */
+  for (int j = 1; j <= d->half_width; j++) {
+    const double ep = e[j * stride] + e[-j * stride], em = e[j * stride] - e[-j * stride];
+    const double *W = d->pack[j];
+    for (int k = 0; k < 7; k++) { /* pack's order: odd, odd, even, even, odd, odd, even */
       const int odd = k == 0 || k == 1 || k == 4 || k == 5;
       s0[k] += W[k] * (odd ? em : ep);
-      s1[k] += W[k] * (odd ? jep : jem);
-      s2[k] += W[k] * (odd ? jjem : jjep);
+      s1[k] += W[k] * j * (odd ? ep : em);
+      s2[k] += W[k] * j * j * (odd ? em : ep);
     }
   }
   for (int c = 0; c < 3; c++) {
-    const double D1 = a[0][0][c] / h, D2 = a[1][0][c] / (h * h), D3 = a[2][0][c] / (h * h * h);
-    for (int m = 0; m < 3; m++)
-      for (int k = 0; k < 2; k++)
-        a[m][k][c] -= s0[2 * m + k] * D1 + s1[2 * m + k] * h * D2 + s2[2 * m + k] * h * h * 0.5 * D3;
-    nu[c] -= s0[6] * D1 + s1[6] * h * D2 + s2[6] * h * h * 0.5 * D3;
+    const double D1 = s->a[0][0][c] / h, D2 = s->a[1][0][c] / (h * h),
+                 D3 = s->a[2][0][c] / (h * h * h);
+    for (int k = 0; k < 7; k++) {
+      const double corr = s0[k] * D1 + s1[k] * h * D2 + s2[k] * h * h * 0.5 * D3;
+      if (k < 6) s->a[k / 2][k % 2][c] -= corr;
+      else s->nu[c] -= corr;
+    }
   }
 }
 
-/* D_p(h/2) and D_q(h/2) for m = 1..3 (unscaled: multiply by (2/h)^m), from
- * the fine nodes |i| <= R (the same weights as at h, on the half-spaced
- * nodes), with their node errors removed as above (D1, D2 from the main
- * stencil). out[m][k][c]: derivative m + 1, order p + 2 k, component c. */
-static void half_step_sums(const fk_diff *d, const fk_vec3 *f, const double *e,
-                           const double D[3][3], double h, double out[3][2][3]) {
-  const int R = d->half_width;
-  for (int mk = 0; mk < 6; mk++) {
-    const int m = mk / 2, k = mk % 2;
-    const double *w = d->w[m][k] + R;
-    const int r = half_width_of(m + 1, d->order + 2 * k), odd = (m + 1) % 2;
-    const double sg = odd ? -1.0 : 1.0;
-    double s[3] = {0, 0, 0};
-    const fk_vec3 c0 = odd ? (fk_vec3){0, 0, 0} : f[0]; /* even: f_i - f_0 (ARITH) */
-    for (int i = 1; i <= r; i++) {
-      s[0] += w[i] * ((f[i].x - c0.x) + sg * (f[-i].x - c0.x));
-      s[1] += w[i] * ((f[i].y - c0.y) + sg * (f[-i].y - c0.y));
-      s[2] += w[i] * ((f[i].z - c0.z) + sg * (f[-i].z - c0.z));
-    }
-    if (e) {
-      double s0 = 0, s1 = 0, s2 = 0; /* sum w e x^k, x = i h / 2 */
-      for (int i = -r; i <= r; i++) {
-        const double x = i * 0.5 * h;
-        s0 += w[i] * e[i];
-        s1 += w[i] * e[i] * x;
-        s2 += w[i] * e[i] * x * x * 0.5;
-      }
-      for (int c = 0; c < 3; c++) s[c] -= s0 * D[0][c] + s1 * D[1][c] + s2 * D[2][c];
-    }
-    for (int c = 0; c < 3; c++) out[m][k][c] = s[c];
-  }
-}
-
-/* The 2R-th difference at h / 2 on the fine nodes |i| <= R (one noise
- * sample at half the step: noise does not change with h, a signal in the
- * probe falls by 2^2R), node errors removed as above. */
-static fk_vec3 half_probe(const fk_diff *d, const fk_vec3 *f, const double *e,
-                          const double D[3][3], double h) {
-  const int R = d->half_width;
-  double nu[3] = {0, 0, 0};
-  for (int i = -R; i <= R; i++) {
-    const double c = d->pack[i < 0 ? -i : i][6];
-    nu[0] += c * (f[i].x - f[0].x), nu[1] += c * (f[i].y - f[0].y), nu[2] += c * (f[i].z - f[0].z);
-    if (e) {
-      const double x = i * 0.5 * h;
-      for (int k = 0; k < 3; k++) nu[k] -= c * e[i] * (D[0][k] + D[1][k] * x + D[2][k] * x * x * 0.5);
+/* The stencil on the values f[j * stride], |j| <= R, at step h: stride 2
+ * is the jet's own (the even fine nodes), stride 1 the check's half step
+ * (the same weights on the nodes t + i h / 2). One pass over the symmetric
+ * pairs: odd derivatives need only the differences f(t + jh) - f(t - jh),
+ * even ones (and the noise probe) the sums, which halves the
+ * multiplications; the even sums are taken as sum_j w_j (f_j - f_0) (their
+ * weights sum to 0), so they do not carry the size of f (ARITH). */
+static void stencil(const fk_diff *d, const fk_vec3 *f, const double *e, int stride, double h,
+                    stencil_sums *s) {
+  const fk_vec3 f0 = f[0];
+  double a[7][3] = {{0}};
+  for (int j = 1; j <= d->half_width; j++) {
+    const fk_vec3 p = f[j * stride], m = f[-j * stride];
+    const double *W = d->pack[j];
+    const double q[3] = {p.x - m.x, p.y - m.y, p.z - m.z};
+    const double u[3] = {(p.x - f0.x) + (m.x - f0.x), (p.y - f0.y) + (m.y - f0.y),
+                         (p.z - f0.z) + (m.z - f0.z)};
+    for (int c = 0; c < 3; c++) {
+      a[0][c] += W[0] * q[c]; a[1][c] += W[1] * q[c];
+      a[2][c] += W[2] * u[c]; a[3][c] += W[3] * u[c];
+      a[4][c] += W[4] * q[c]; a[5][c] += W[5] * q[c];
+      a[6][c] += W[6] * u[c];
     }
   }
-  const double nb = 1.0 / d->probe_norm;
-  return (fk_vec3){fabs(nu[0]) * nb, fabs(nu[1]) * nb, fabs(nu[2]) * nb};
+  for (int c = 0; c < 3; c++) {
+    for (int k = 0; k < 6; k++) s->a[k / 2][k % 2][c] = a[k][c];
+    s->nu[c] = a[6][c];
+  }
+  if (e) remove_node_error(d, e, stride, h, s);
 }
 
 /* The arithmetic's rounding (ARITH) at h and h / 2, from the stencils'
- * reach sum |w_j| |x_j| (central: of the unit stencil, so times h^(1-m);
- * one-sided: absolute, unit = 0) and the largest slope over a stencil of
- * half-width w, |D1| + w |D2| + w^2 |D3| / 2, per component. */
+ * reach sum |w_j| |x_j| (central: of the unit stencil, so times h^(1-m),
+ * hm[m] = h^(1-m); one-sided: absolute, hm = NULL) and the largest slope
+ * over a stencil of half-width w, |D1| + w |D2| + w^2 |D3| / 2, per
+ * component. */
 static void set_arith(fk_jet *j, double w, const double reach[3], const double half_reach[3],
-                      int unit) {
+                      const double *hm) {
   const fk_vec3 s1 = j->d[1], s2 = j->d[2], s3 = j->d[3];
   const fk_vec3 slope = {fabs(s1.x) + w * fabs(s2.x) + 0.5 * w * w * fabs(s3.x),
                          fabs(s1.y) + w * fabs(s2.y) + 0.5 * w * w * fabs(s3.y),
                          fabs(s1.z) + w * fabs(s2.z) + 0.5 * w * w * fabs(s3.z)};
   for (int m = 1; m <= 3; m++) {
-    const double hm = unit ? pow(j->h, 1 - m) : 1, hh = unit ? pow(0.5 * j->h, 1 - m) : 1;
-    j->arith[m] = fk_vec3_scale(slope, ARITH * reach[m - 1] * hm);
-    j->half_arith[m] = fk_vec3_scale(slope, ARITH * half_reach[m - 1] * hh);
+    const double a = hm ? hm[m] : 1, b = hm ? hm[m] * ldexp(1.0, m - 1) : 1;
+    j->arith[m] = fk_vec3_scale(slope, ARITH * reach[m - 1] * a);
+    j->half_arith[m] = fk_vec3_scale(slope, ARITH * half_reach[m - 1] * b);
   }
 }
+
+static double amax(double a, double b) { return fabs(b) > a ? fabs(b) : a; }
 
 void fk_diff_apply(const fk_diff *d, const fk_vec3 *fine, const double *fine_error,
                    double t, double h, fk_jet *out) {
   const int R = d->half_width;
-  /* One pass over the symmetric pairs: odd derivatives need only the
-   * differences f(t + jh) - f(t - jh), even ones (and the noise probe) the
-   * sums, which halves the multiplications; all seven sums at once, in
-   * scalars the compiler keeps in registers. */
-  const fk_vec3 f0 = fine[0];
-  double a1p[3] = {0, 0, 0}, a1q[3] = {0, 0, 0}, a3p[3] = {0, 0, 0}, a3q[3] = {0, 0, 0};
-  /* even stencils (and the probe) as sum_j w_j (f_j - f_0): their weights
-   * sum to 0, and the differences do not carry the size of f (ARITH) */
-  double a2p[3] = {0, 0, 0}, a2q[3] = {0, 0, 0}, nu[3] = {0, 0, 0};
-  for (int j = 1; j <= R; j++) {
-    const fk_vec3 p = fine[2 * j], m = fine[-2 * j];
-    const double *W = d->pack[j];
-#define FK_ACC(c, P, M, F0)                                                    \
-  do {                                                                         \
-    const double s = (P - F0) + (M - F0), q = P - M;                           \
-    a1p[c] += W[0] * q; a1q[c] += W[1] * q;                                    \
-    a2p[c] += W[2] * s; a2q[c] += W[3] * s;                                    \
-    a3p[c] += W[4] * q; a3q[c] += W[5] * q;                                    \
-    nu[c] += W[6] * s;                                                         \
-  } while (0)
-    FK_ACC(0, p.x, m.x, f0.x);
-    FK_ACC(1, p.y, m.y, f0.y);
-    FK_ACC(2, p.z, m.z, f0.z);
-#undef FK_ACC
-  }
-  double *a[3][2] = {{a1p, a1q}, {a2p, a2q}, {a3p, a3q}};
-  if (fine_error) remove_node_error(d, fine_error, h, a, nu);
-  const double h2 = h * h, h3 = h2 * h;
-  const double D[3][3] = {{a1p[0] / h, a1p[1] / h, a1p[2] / h},
-                          {a2p[0] / h2, a2p[1] / h2, a2p[2] / h2},
-                          {a3p[0] / h3, a3p[1] / h3, a3p[2] / h3}};
-  double half[3][2][3];
-  half_step_sums(d, fine, fine_error, D, h, half);
-  out->noise_half = half_probe(d, fine, fine_error, D, h);
-  out->size = (fk_vec3){0, 0, 0};
-  for (int j = -R; j <= R; j++) {
-    const fk_vec3 v = fine[2 * j];
-    out->size = (fk_vec3){fmax(out->size.x, fabs(v.x)), fmax(out->size.y, fabs(v.y)),
-                          fmax(out->size.z, fabs(v.z))};
-  }
-
+  stencil_sums s, hs;
+  stencil(d, fine, fine_error, 2, h, &s);
+  stencil(d, fine, fine_error, 1, 0.5 * h, &hs);
   out->t = t;
   out->h = h;
-  out->d[0] = f0;
-  /* One sample of the rounding noise of the values, per component. */
+  out->d[0] = fine[0];
+  /* One sample of the rounding noise of the values, per component, at h
+   * and at h / 2. */
   const double nb = 1.0 / d->probe_norm;
-  out->noise = (fk_vec3){fabs(nu[0]) * nb, fabs(nu[1]) * nb, fabs(nu[2]) * nb};
-  const double inv_h = 1.0 / h;
+  out->noise = (fk_vec3){fabs(s.nu[0]) * nb, fabs(s.nu[1]) * nb, fabs(s.nu[2]) * nb};
+  out->noise_half = (fk_vec3){fabs(hs.nu[0]) * nb, fabs(hs.nu[1]) * nb, fabs(hs.nu[2]) * nb};
+  fk_vec3 size = {0, 0, 0};
+  for (int j = -R; j <= R; j++) {
+    const fk_vec3 v = fine[2 * j];
+    size = (fk_vec3){amax(size.x, v.x), amax(size.y, v.y), amax(size.z, v.z)};
+  }
+  out->size = size;
+  const double inv_h = 1.0 / h, hm[4] = {1, 1, inv_h, inv_h * inv_h};
   double scale = 1.0;
   for (int m = 0; m < 3; m++) {
     scale *= inv_h;
-    const double *p = a[m][0], *q = a[m][1], *hp = half[m][0], *hq = half[m][1];
-    const double hs = ldexp(scale, m + 1);
+    const double *p = s.a[m][0], *q = s.a[m][1], *hp = hs.a[m][0], *hq = hs.a[m][1];
+    const double hsc = ldexp(scale, m + 1); /* (2 / h)^(m + 1) */
     out->d[m + 1] = (fk_vec3){p[0] * scale, p[1] * scale, p[2] * scale};
     out->trunc[m + 1] = (fk_vec3){2 * scale * fabs(p[0] - q[0]), 2 * scale * fabs(p[1] - q[1]),
                                   2 * scale * fabs(p[2] - q[2])};
-    out->half[m + 1] = (fk_vec3){hp[0] * hs, hp[1] * hs, hp[2] * hs};
-    out->half_trunc[m + 1] = (fk_vec3){2 * hs * fabs(hp[0] - hq[0]), 2 * hs * fabs(hp[1] - hq[1]),
-                                       2 * hs * fabs(hp[2] - hq[2])};
+    out->half[m + 1] = (fk_vec3){hp[0] * hsc, hp[1] * hsc, hp[2] * hsc};
+    out->half_trunc[m + 1] = (fk_vec3){2 * hsc * fabs(hp[0] - hq[0]), 2 * hsc * fabs(hp[1] - hq[1]),
+                                       2 * hsc * fabs(hp[2] - hq[2])};
     out->gain[m + 1] = d->noise_gain[m];
   }
-  set_arith(out, R * h, d->reach, d->reach, 1);
+  set_arith(out, R * h, d->reach, d->reach, hm);
 }
 
 void fk_diff_bound(const fk_diff *d, fk_jet *jet, fk_vec3 sigma, fk_vec3 sigma_half) {
@@ -527,7 +483,7 @@ static int one_sided(const fk_diff *d, point_eval *pe, double t, double h, fk_je
     }
     out->gain[m] = norm2(wpu, nm) + 2.0 * norm2(dq, nm);
   }
-  set_arith(out, 2 * R * h, reach, half_reach, 0);
+  set_arith(out, 2 * R * h, reach, half_reach, NULL);
   /* The probes assume equally spaced nodes: remove the rounding of the
    * nodes from them to first order, as fk_diff_apply does. */
   const double D1[3] = {out->d[1].x, out->d[1].y, out->d[1].z};
