@@ -15,6 +15,7 @@
 #include <stdio.h>
 
 #include "check.h"
+#include "helix_exact.h"
 #include "frenetkit/curve.h"
 #include "frenetkit/diff.h"
 #include "frenetkit/frames.h"
@@ -23,19 +24,6 @@
 
 #define USEFUL 100.0
 
-static fk_vec3 exact(int m, double t) {
-  switch (m) {
-  case 0: return (fk_vec3){cos(t), sin(t), 0.5 * t};
-  case 1: return (fk_vec3){-sin(t), cos(t), 0.5};
-  case 2: return (fk_vec3){-cos(t), -sin(t), 0};
-  default: return (fk_vec3){sin(t), -cos(t), 0};
-  }
-}
-
-static fk_vec3 helix(double t, const void *ctx) {
-  (void)ctx;
-  return exact(0, t);
-}
 
 static void check_component(double got, double want, double bound, double *worst,
                             double *worst_bound) {

@@ -17,22 +17,10 @@
 #include <stdio.h>
 
 #include "check.h"
+#include "helix_exact.h"
 #include "frenetkit/diff.h"
 #include "frenetkit/step.h"
 
-static fk_vec3 exact(int m, double t) {
-  switch (m) {
-  case 0: return (fk_vec3){cos(t), sin(t), 0.5 * t};
-  case 1: return (fk_vec3){-sin(t), cos(t), 0.5};
-  case 2: return (fk_vec3){-cos(t), -sin(t), 0};
-  default: return (fk_vec3){sin(t), -cos(t), 0};
-  }
-}
-
-static fk_vec3 helix(double t, const void *ctx) {
-  (void)ctx;
-  return exact(0, t);
-}
 
 /* Every component of derivatives 1..3 within its bar. */
 static int honest(const fk_jet *j, double t0) {
