@@ -27,8 +27,9 @@
  * the smaller step's bar is at most BAR_GROWTH times the larger's. From h
  * to h / 2^(1/2) an honest bar's truncation part falls and its rounding
  * part grows by 2^(m/2) <= 2.8, times the spread of two noise estimates
- * pooled from 16 probes each, whose values are few ulps, so coarse: a
- * factor 3 either way is seen (tests/unit/test_step.c). A step far too
+ * pooled from 16 probes each, whose values are few ulps, so coarse (with
+ * 4 here, neighbours on the fast helix (cos 50t, sin 50t, t) at order 2
+ * were rejected: test_frames_property.c's fixed curve 0). A step far too
  * large whose values happen to look smooth (a sinusoid sampled near a
  * multiple of its period) has bars many orders below those of the next
  * step, whose values do not: it passes its own check, not this one. */
