@@ -9,6 +9,9 @@ foreach(src ${FK_UNIT_TESTS})
   target_link_libraries(${name} PRIVATE frenetkit)
   add_test(NAME unit.${name} COMMAND ${name})
 endforeach()
+if(FK_SANITIZE)
+  target_compile_definitions(test_frames_property PRIVATE N_RANDOM=6)
+endif()
 
 # Tests of the other layers live beside their own CMakeLists so that each
 # layer's tests can be read (and skipped) as a unit.

@@ -114,7 +114,11 @@
 #define SPEED_MIN_FRACTION 1e-3
 
 #define N_FIXED 2
+/* Under the sanitizers (a Debug build 10-20 times slower) a sixth of the
+ * family still runs every path; the statistics are the plain build's. */
+#ifndef N_RANDOM
 #define N_RANDOM 40
+#endif
 #define N_CURVES (N_FIXED + N_RANDOM)
 #define N_COPIES 6 /* the original and five transforms */
 
