@@ -57,7 +57,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 UNIT_CORE = "^unit[.]test_(diff|diff_noise|step|frames|frames_threads|frames_samples|checks)$"
 PROPERTY = "^unit[.]test_frames_property$"
 VERIFY = "^cli[.]verify_"
-CLI_CURVES = "^cli[.](analyze_|regression|threads|progress$)"
+CLI_CURVES = "^cli[.](analyze_|regression|threads)"
 # what runs when a mutant's own tests all pass: every unit test, the claims,
 # the CLI's analyses (every test that computes frames of a curve)
 FALLBACK = "^(unit[.]|cli[.](verify_|analyze_|regression|threads|surface|rotation_curve|ride|track|geodesic|aircraft))"
@@ -292,7 +292,7 @@ class Scratch:
         self.build = os.path.join(path, "build")
         self.jobs = jobs
         self._targets = None
-        self._tests = {}
+        self._tests = None
 
     def configure(self):
         p = run(["cmake", "-S", self.src, "-B", self.build, "-DCMAKE_BUILD_TYPE=RelWithDebInfo",
@@ -307,12 +307,18 @@ class Scratch:
         return self._targets
 
     def tests(self, regex):
-        """[(name, command)] of the ctest tests matching regex."""
-        if regex not in self._tests:
-            p = run(["ctest", "--show-only=json-v1", "-R", regex], cwd=self.build)
+        """[(name, command)] of the ctest tests matching regex (Python's re,
+        as ctest -R matches: CMake's regexes allow few parentheses)."""
+        if self._tests is None:
+            p = run(["ctest", "--show-only=json-v1"], cwd=self.build)
             info = json.loads(p.stdout)
-            self._tests[regex] = [(t["name"], t.get("command", [])) for t in info["tests"]]
-        return self._tests[regex]
+            self._tests = [(t["name"], t.get("command", [])) for t in info["tests"]]
+        return [t for t in self._tests if re.search(regex, t[0])]
+
+    def exact(self, regex):
+        """A ctest -R regex for exactly the tests that regex matches."""
+        names = [re.escape(n).replace("\\.", "[.]") for n, _ in self.tests(regex)]
+        return "^(" + "|".join(names) + ")$"
 
     def targets_for(self, regex):
         """The build targets the tests of regex run, or None: everything."""
@@ -340,7 +346,7 @@ class Scratch:
 
     def ctest(self, regex):
         """(number run, [failed test names])."""
-        p = run(["ctest", "-R", regex, f"-j{self.jobs}"], cwd=self.build)
+        p = run(["ctest", "-R", self.exact(regex), f"-j{self.jobs}"], cwd=self.build)
         failed, ran = [], 0
         for line in p.stdout.splitlines():
             m = re.search(r"Test +#\d+: (\S+) \.+\**\s*(.*?)\s+[0-9.]+ sec", line)
