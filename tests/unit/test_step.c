@@ -9,7 +9,9 @@
  *   one-sided, and stays honest;
  *   a curve that is not smooth at t (|t|^(3/2) has no second derivative
  *   at 0) has no verified step: the search says so;
- *   a jet at a step far too large fails the check.
+ *   a jet at a step far too large fails the check;
+ *   the pilots (src/core/pilots.h, internal) are refined until neighbouring
+ *   verified steps are within a factor 2 or two sample spacings apart.
  * Helix (cos t, sin t, t/2): alpha' = (-sin, cos, 1/2), alpha'' = (-cos,
  * -sin, 0), alpha''' = (sin, -cos, 0). */
 #include <float.h>
@@ -19,6 +21,7 @@
 #include "check.h"
 #include "frenetkit/diff.h"
 #include "frenetkit/step.h"
+#include "../../src/core/pilots.h"
 
 static fk_vec3 exact(int m, double t) {
   switch (m) {
@@ -162,6 +165,38 @@ static void test_not_smooth(void) {
   CHECK(!j.verified);
 }
 
+/* A bump of width w = 0.01 at t = 0 (y = 1 / (1 + (t/w)^2)) on [-1, 1]:
+ * the best step is ~100 times smaller at the bump than at the ends, so the
+ * 17 first pilots' steps jump by more than a factor 2 next to it, and
+ * refinement must add pilots until every pair of neighbouring verified
+ * pilots is within pilots.h's factor 2 (or 2 dt apart). */
+static fk_vec3 bump(double t, const void *ctx) {
+  (void)ctx;
+  const double u = t / 0.01;
+  return (fk_vec3){t, 1 / (1 + u * u), 0.1 * t * t * t};
+}
+static void test_pilots_refined(void) {
+  fk_diff d;
+  CHECK(fk_diff_init(&d, 8) == 0);
+  const double t0 = -1, t1 = 1, dt = (t1 - t0) / 9999;
+  fk_pilots p;
+  CHECK(fk_pilots_find(&d, bump, NULL, t0, t1, &p, NULL) == FK_OK);
+  const size_t first = p.n;
+  CHECK(fk_pilots_refine(&d, bump, NULL, t0, t1, dt, &p, NULL) == FK_OK);
+  CHECK(p.n > first);
+  int apart = 0;
+  for (size_t i = 0; i + 1 < p.n; i++) {
+    CHECK(p.t[i] < p.t[i + 1]);
+    const double a = p.h[i], b = p.h[i + 1];
+    if (isnan(a) || isnan(b) || !(p.t[i + 1] - p.t[i] > 2 * dt)) continue;
+    apart += a > 2 * b || b > 2 * a;
+  }
+  printf("pilots: %zu first, %zu refined, %d neighbours more than a factor 2 apart\n", first,
+         p.n, apart);
+  CHECK(apart == 0);
+  fk_pilots_free(&p);
+}
+
 int main(void) {
   test_shift_invariant();
   test_parameter_scaling();
@@ -169,5 +204,6 @@ int main(void) {
   test_check_fails_far_out();
   test_one_sided_domain();
   test_not_smooth();
+  test_pilots_refined();
   return fk_check_failures();
 }
