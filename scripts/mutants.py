@@ -54,7 +54,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # ctest regexes
-UNIT_CORE = "^unit[.]test_(diff|diff_noise|step|frames|frames_threads|frames_samples|checks)$"
+UNIT_CORE = "^unit[.]test_(diff|diff_noise|step|frames|frames_threads|frames_samples|frenet_bars|checks)$"
 PROPERTY = "^unit[.]test_frames_property$"
 VERIFY = "^cli[.]verify_"
 CLI_CURVES = "^cli[.](analyze_|regression|threads)"
