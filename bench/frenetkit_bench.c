@@ -5,8 +5,13 @@
  *   (3) the whole analyze run: (2) + tube + writing .vtp and .json
  *   (4) the peer: VTK alone (vtkTubeFilter, default normals; default zlib)
  *   (5) peak memory of `frenetkit analyze` per sample (a child process)
+ *   (6) the verification's arithmetic: one jet as the sweep makes it (the
+ *       stencils at h and h / 2, the bars, the check; diff.h) from values
+ *       already evaluated, against the peer of a bare order-8 jet (D1..D3
+ *       from one central stencil each, no bars, no check)
  * Medians of repeated runs; the machine is shared and noisy. */
 #define _POSIX_C_SOURCE 200809L
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +22,8 @@
 
 #include "bench_util.h"
 #include "frenetkit/curve.h"
+#include "frenetkit/diff.h"
+#include "frenetkit/fornberg.h"
 #include "frenetkit/frames.h"
 #include "frenetkit/frames_vtp.h"
 #include "frenetkit/vtk_writer.h"
@@ -25,6 +32,51 @@
 #define SIDES 12
 
 static volatile double sink;
+
+/* (6): per jet, from the helix's values at t + i h / 2 (centre index 2R).
+ * Each pass changes one value by 1e-300 so that no pass can be hoisted. */
+static void bench_jets(long reps, double *checked, double *bare) {
+  fk_diff d;
+  if (fk_diff_init(&d, 8) != 0) return;
+  const int R = fk_diff_half_width(&d);
+  const double t = 0.3, h = 0.06;
+  fk_vec3 fine[FK_DIFF_MAX_FINE];
+  double err[FK_DIFF_MAX_FINE] = {0};
+  for (int i = -2 * R; i <= 2 * R; i++) {
+    const double u = t + i * 0.5 * h;
+    fine[i + 2 * R] = (fk_vec3){cos(u), sin(u), 0.5 * u};
+  }
+  double w[4][2 * FK_FORNBERG_MAX_POINTS + 1];
+  const int r[4] = {0, 4, 4, 5}; /* order 8: half-widths 4, 4, 5 */
+  for (int m = 1; m <= 3; m++) fk_central_weights(m, r[m], w[m]);
+  const fk_vec3 noise = {1e-16, 1e-16, 1e-16};
+  double acc = 0, s = bench_now();
+  for (long k = 0; k < reps; k++) {
+    fine[2 * R].x = 1e-300 * (double)(k & 1) + cos(t);
+    fk_jet j;
+    fk_diff_apply(&d, fine + 2 * R, err + 2 * R, t, h, &j);
+    fk_diff_bound(&d, &j, noise, noise);
+    acc += j.d[3].x + j.err[1].y + j.verified;
+  }
+  *checked = bench_now() - s;
+  s = bench_now();
+  for (long k = 0; k < reps; k++) {
+    fine[2 * R].x = 1e-300 * (double)(k & 1) + cos(t);
+    double hm = 1;
+    for (int m = 1; m <= 3; m++) {
+      hm *= h;
+      fk_vec3 D = {0, 0, 0};
+      for (int jj = -r[m]; jj <= r[m]; jj++) {
+        const fk_vec3 f = fine[2 * (jj + R)];
+        const double c = w[m][jj + r[m]] / hm;
+        D.x += c * f.x, D.y += c * f.y, D.z += c * f.z;
+      }
+      acc += D.x + D.y + D.z;
+    }
+  }
+  *bare = bench_now() - s;
+  sink = acc;
+}
 
 int main(int argc, char **argv) {
   const char *cli = argc > 1 ? argv[1] : "build/frenetkit";
@@ -108,6 +160,9 @@ int main(int argc, char **argv) {
       WEXITSTATUS(status) == 0 && getrusage(RUSAGE_CHILDREN, &ru) == 0)
     maxrss_kb = ru.ru_maxrss;
 
+  double jet_checked[REPS], jet_bare[REPS];
+  for (int r = 0; r < REPS; r++) bench_jets(N, &jet_checked[r], &jet_bare[r]);
+
   double b = bench_median(bare, REPS), fr = bench_median(frames, REPS), co = bench_median(cold, REPS);
   double w = bench_median(whole, SLOW_REPS), pe = bench_median(peer, SLOW_REPS);
   printf("helix, %d samples, order 8, tube of %d sides (medians of %d / %d runs)\n",
@@ -124,6 +179,9 @@ int main(int argc, char **argv) {
            1024.0 * (double)maxrss_kb / N, maxrss_kb / 1024);
   else
     printf("(5) peak memory: could not run %s\n", cli);
+  const double jc = bench_median(jet_checked, REPS), jb = bench_median(jet_bare, REPS);
+  printf("(6) one jet with bars and check    %8.1f ns/jet     = %.1f x a bare order-8 jet"
+         " (%.1f ns), one thread\n", 1e9 * jc / N, jc / jb, 1e9 * jb / N);
   char cmd[300];
   snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
   return system(cmd) == 0 ? 0 : 1;

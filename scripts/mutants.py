@@ -116,13 +116,21 @@ MUTANTS = [
      "    ideal = ((smin > 0 ? smin : (smax < 0 ? smax : 0)) - R) * h;",
      "    ideal = (0 * (smin > 0 ? smin : (smax < 0 ? smax : 0)) - R) * h;",
      either(CORE, CLI_CURVES), "a one-sided stencil not shifted into [lo, hi]: left central, off the range"),
-    ("consistency_off", "src/core/step.c",
-     "static int consistent(const fk_jet *a, const fk_jet *b) {\n",
-     "static int consistent(const fk_jet *a, const fk_jet *b) {\n  return 1;\n",
-     CORE, "the step search takes a step without the next verified step's agreement"),
-    ("bar_growth_off", "src/core/step.c",
-     "#define BAR_GROWTH 16.0", "#define BAR_GROWTH 1e300",
-     CORE, "consistent(): the next step's bar may be any multiple of this one's"),
+    ("off_grid_off", "src/core/step.c",
+     "  return agree(cand, &j) && (j.verified || fk_frenet_from_jet(&j, &fr) == 0);",
+     "  (void)fr;\n  return agree(cand, cand);",
+     CORE, "a candidate step is not confirmed at h 2^(-1/4), off its grid (aliasing passes)"),
+    ("off_grid_uninformative_ok", "src/core/step.c",
+     "  return agree(cand, &j) && (j.verified || fk_frenet_from_jet(&j, &fr) == 0);",
+     "  (void)fr;\n  return agree(cand, &j);",
+     CORE, "off the grid, a jet with neither a verified check nor a frame confirms a candidate"),
+    ("off_grid_verified_only", "src/core/step.c",
+     "  return agree(cand, &j) && (j.verified || fk_frenet_from_jet(&j, &fr) == 0);",
+     "  (void)fr;\n  return j.verified && agree(cand, &j);",
+     either(CORE, PROPERTY), "off the grid, only a verified jet confirms (a linear component's rounding fails it there)"),
+    ("no_frame_stops_early", "src/core/step.c",
+     "#define FAR_BELOW_NO_FRAME 0x1p-40", "#define FAR_BELOW_NO_FRAME 0x1p-12",
+     CORE, "a best step without a frame stops the search 2^12 below it, before the curve's scale"),
     ("search_no_skip", "src/core/step.c",
      "k - k_last <= 2 &&", "k - k_last <= 1 &&",
      CORE, "a verified pair must be adjacent steps (no skipping a step that fails)"),
@@ -308,7 +316,7 @@ class Scratch:
         if self._tests is None:
             p = run(["ctest", "--show-only=json-v1"], cwd=self.build)
             info = json.loads(p.stdout)
-            self._tests = [(t["name"], t.get("command", [])) for t in info["tests"]]
+            self._tests = [(t["name"], t.get("command") or []) for t in info["tests"]]
         return [t for t in self._tests if re.search(regex, t[0])]
 
     def exact(self, regex):
@@ -321,6 +329,8 @@ class Scratch:
         out = {"frenetkit"}
         known = self.all_targets()
         for _, cmd in self.tests(regex):
+            if not cmd:  # ctest names no command before the program is built
+                return None
             for arg in cmd:  # the build's files the test runs
                 if not arg.startswith(self.build + os.sep):
                     continue

@@ -10,20 +10,29 @@
  *
  * The step is not assumed from a length scale: it is searched. The steps
  * h_k = h_max 2^(-k/2), k = 0, 1, ..., are tried in turn, each jet bounded
- * and checked (diff.h: the half-step Richardson check); among the steps
- * that are verified together with the next verified one, at most two
- * search steps smaller, and agree with it within their bars (two
- * independent passes, so a step far outside the asymptotic range whose
- * values happen to look smooth does not choose it), the one with the
- * smallest merit is taken. The search stops 6 steps (a factor 8) past the best, or once the
- * merit has grown 100 times over it (rounding dominates from there on), or
- * where the stencil's nodes would no longer be resolved (h below 2^11 ulps
- * of t).
+ * and checked (diff.h: the half-step Richardson check). A step is a
+ * candidate when it is verified, the next verified step is at most two
+ * search steps smaller (a pair: the asymptotic range goes on below it), and
+ * its jet is confirmed at h 2^(-1/4), a step off the grid of the others:
+ * agreeing with it within both bars (a sinusoid sampled near multiples of
+ * its period looks smooth at h, h / 2, h / 4, ... alike, so the check alone
+ * cannot see that aliasing). Among the candidates the smallest merit is
+ * taken. The search stops past the best at a verified step whose bars are
+ * rounding alone and whose merit is worse; or 2^12 below the best (2^40
+ * when the best has no frame: a step far above the curve's scale makes
+ * the curve look straight); or where the stencil's nodes would no longer
+ * be resolved (h below 2^11 ulps of t).
  * So the step depends on the curve near t only: it does not change when
  * the parameter is shifted (apart from the rounding of t + j h, which is in
  * the bars), it scales with the parameter, it does not change under a
  * rotation, translation or scaling of space, and it is set by whatever
  * changes fastest, since that is what dominates the bars.
+ *
+ * Limit: at a point where alpha is continuous but not differentiable in a
+ * self-similar way (sign(t) |t|^a at t = 0, a < 1.2), the differences scale
+ * as h^a, the check's noise probe reads that as noise, and a verified jet
+ * with finite bars comes out (docs/mutants.md). A singularity that is not
+ * self-similar (|t|^(3/2) at 0) gets no verified step.
  */
 #ifndef FRENETKIT_STEP_H
 #define FRENETKIT_STEP_H

@@ -16,30 +16,26 @@
 /* ... or, where the rounding cannot be told apart, 2^12 below the best:
  * at order 2 the truncation part falls by 2^24 over that. */
 #define FAR_BELOW 0x1p-12
+/* A best without a frame (kappa within its bar) may be a step far above
+ * the curve's scale, where every difference is attenuated as 1/h and the
+ * curve looks straight: the helix on [0, 1000], order 2, at h = 118, whose
+ * frame shows only below h = 5e-3, 2^14.5 lower. Such a best stops the
+ * search only 2^40 below it (a curve 10^12 times smaller than the first
+ * step); a truly straight piece pays 80 steps for it. */
+#define FAR_BELOW_NO_FRAME 0x1p-40
+/* The step that confirms a candidate off its grid (off_grid): 2^(-1/4). */
+#define OFF_GRID 0.8408964152537145
 /* Nodes t + i h / 2 are resolved while h is above 2^11 ulps of t: below, the
  * rounding of the nodes is more than 1/1000 of their spacing. */
 #define MIN_STEP_ULPS 2048.0
 /* From h_max down to the smallest resolvable step of a double: 2 * 1100. */
 #define MAX_STEPS 2200
 
-/* Two consecutive verified steps' jets describe the same curve: their
- * derivatives agree within the sum of their bars (both bars honest), and
- * the smaller step's bar is at most BAR_GROWTH times the larger's. From h
- * to h / 2^(1/2) an honest bar's truncation part falls and its rounding
- * part grows by 2^(m/2) <= 2.8, times the spread of two noise estimates
- * pooled from 16 probes each, whose values are few ulps, so coarse (with
- * 4 here, neighbours on the fast helix (cos 50t, sin 50t, t) at order 2
- * were rejected: test_frames_property.c's fixed curve 0). A step far too
- * large whose values happen to look smooth (a sinusoid sampled near a
- * multiple of its period) has bars many orders below those of the next
- * step, whose values do not: it passes its own check, not this one. */
-#define BAR_GROWTH 16.0
-
-static int consistent(const fk_jet *a, const fk_jet *b) {
+/* Two jets' derivatives agree within the sum of their bars. */
+static int agree(const fk_jet *a, const fk_jet *b) {
   for (int m = 1; m <= 3; m++) {
     const fk_vec3 d = fk_vec3_sub(a->d[m], b->d[m]), s = fk_vec3_add(a->err[m], b->err[m]);
     if (!(fabs(d.x) <= s.x && fabs(d.y) <= s.y && fabs(d.z) <= s.z)) return 0;
-    if (!(fk_vec3_norm(b->err[m]) <= BAR_GROWTH * fk_vec3_norm(a->err[m]))) return 0;
   }
   return 1;
 }
@@ -66,6 +62,28 @@ double fk_step_merit(const fk_jet *jet) {
   return v > 0 ? 1.0 + fk_vec3_norm(jet->err[1]) / v : 3.0;
 }
 
+/* A candidate's jet confirmed at a step off its grid, h OFF_GRID. The
+ * candidate was checked against h / 2 and its pair against h / 2^(1/2) or
+ * h / 2; a sinusoid sampled near multiples of its period looks smooth at
+ * all of those (the helix on [0, 4550], order 4, at h = 201.08 = 64.0 pi:
+ * alpha' off by 0.95 with bars of 1e-11), but not at nodes t + i h OFF_GRID
+ * / 2 unless the period also divides those. There the jet must agree with
+ * the candidate within both bars and be verified, or at least have a frame:
+ * a linear component's rounding at offsets with many bits can fail the
+ * check at every step off the grid of powers of 2 (the fast helix (cos 50t,
+ * sin 50t, t) shifted by -3.7, order 4), while an aliased jet's neighbour
+ * off the grid has neither (its differences are attenuated as 1/h, within
+ * their bars of 0). Returns 1 (confirmed), 0, or -1 (alpha not finite at a
+ * node inside the range). */
+static int off_grid(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, const fk_jet *cand,
+                    double lo, double hi, int inside, double *bad_t) {
+  fk_jet j;
+  if (fk_diff_at_in(d, alpha, ctx, cand->t, cand->h * OFF_GRID, lo, hi, inside, &j, bad_t) != 0)
+    return -1;
+  fk_frenet fr;
+  return agree(cand, &j) && (j.verified || fk_frenet_from_jet(&j, &fr) == 0);
+}
+
 int fk_step_search(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, double t,
                    double lo, double hi, int inside, double h_max, fk_jet *out,
                    double *bad_t) {
@@ -80,23 +98,26 @@ int fk_step_search(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, double 
     if (fk_diff_at_in(d, alpha, ctx, t, h, lo, hi, inside, &jet, bad_t) != 0) return -1;
     const double merit = fk_step_merit(&jet);
     if (jet.verified) {
-      /* the larger step of a verified pair is a candidate (the pair may
-       * skip one step: rounding that the probe cannot see, as of a linear
-       * component at nodes whose spacing has few bits, fails every other
-       * step's check) */
-      if (k_last >= 0 && k - k_last <= 2 && last_merit < best_merit && consistent(&last, &jet)) {
-        best = last;
-        best_merit = last_merit;
-        k_best = k_last;
+      /* the larger step of a verified pair is a candidate, once confirmed
+       * off the grid (the pair may skip one step: rounding that the probe
+       * cannot see, as of a linear component at nodes whose spacing has
+       * many bits, fails every other step's check) */
+      if (k_last >= 0 && k - k_last <= 2 && last_merit < best_merit) {
+        const int off = off_grid(d, alpha, ctx, &last, lo, hi, inside, bad_t);
+        if (off < 0) return -1;
+        if (off) {
+          best = last;
+          best_merit = last_merit;
+          k_best = k_last;
+        }
       }
       last = jet;
       last_merit = merit;
       k_last = k;
     }
     prev = jet;
-    if (k_best >= 0 && ((jet.verified && rounding_only(&jet) && merit > best_merit) ||
-                        h < best.h * FAR_BELOW))
-      break;
+    if (k_best >= 0 && jet.verified && rounding_only(&jet) && merit > best_merit) break;
+    if (k_best >= 0 && h < best.h * (best_merit < 1 ? FAR_BELOW : FAR_BELOW_NO_FRAME)) break;
   }
   if (k_best >= 0) {
     *out = best;

@@ -13,6 +13,9 @@ own bar, and with the bar small enough to say something:
     1/(1 + 1e8) and tau = (a' x a'') . a''' / |a' x a''|^2 = 1e4/(1 + 1e8).
   regression_helix_0_600_60000: `analyze helix --range 0:600 -n 60000` had
     25,768 samples outside their bars.
+  regression_helix_0_1000_order_2: `analyze helix --range 0:1000 --order 2`
+    was refused ("no Frenet frame"): its pilots' searches took steps of 118,
+    18.8 periods, where the helix looks straight (docs/mutants.md).
   regression_sqrt_one_minus_t_domain, regression_log_t_domain,
   regression_asin_domain: curves smooth on their range but undefined just
     past it were refused ("not finite at t = 0.675"). Truth from (t, f, g)'s
@@ -55,7 +58,13 @@ def plane_truth(t, d1, d2, d3):
     return np.sqrt(cc) / v**3, (f2 * g3 - g2 * f3) / cc
 
 
-def check(name, args, stem, truth):
+# Order 2 balances truncation ~ h^2 against rounding ~ eps / h^3 (for the
+# third derivative) at h ~ eps^(1/5): its bar is ~ eps^(2/5) ~ 5e-7
+# relative, and the torsion's bar adds a few such terms.
+USEFUL_ORDER_2 = 1e-5
+
+
+def check(name, args, stem, truth, useful=USEFUL):
     with tempfile.TemporaryDirectory() as d:
         rc, out, err = run(*args, "-o", d)
         if rc != 0:
@@ -77,8 +86,8 @@ def check(name, args, stem, truth):
             fail(f"{name}: {what} outside its bar at {out_.size} of {t.size} samples, the first "
                  f"at t = {t[i]:.17g}: {got[i]!r} vs {want[i]!r}, bar {bar[i]:.3g}")
         rel = np.max(bar / np.abs(want))
-        if not rel <= USEFUL:
-            fail(f"{name}: {what} bar up to {rel:.3g} relative (want <= {USEFUL:g})")
+        if not rel <= useful:
+            fail(f"{name}: {what} bar up to {rel:.3g} relative (want <= {useful:g})")
     print(f"{name}: {t.size} samples, all inside their bars; largest relative bar "
           f"curvature {np.max(a['curvature_error'] / k_true):.2g}, "
           f"torsion {np.max(a['torsion_error'] / np.abs(tau_true)):.2g}")
@@ -90,6 +99,9 @@ def main():
           ["analyze", "helix", "--range", "10000:10006.283185307179586"], "helix", helix)
     check("regression_helix_0_600_60000",
           ["analyze", "helix", "--range", "0:600", "-n", "60000"], "helix", helix)
+    check("regression_helix_0_1000_order_2",
+          ["analyze", "helix", "--range", "0:1000", "--order", "2"], "helix", helix,
+          USEFUL_ORDER_2)
     check("regression_mixed_scale_10000t",
           ["analyze", "expr", "--x", "10000*t", "--y", "cos(t)", "--z", "sin(t)",
            "--range", "0:2"], "expr",

@@ -78,22 +78,35 @@ static void test_parameter_scaling(void) {
   CHECK_REL(b.d[1].y / 1024, a.d[1].y, 1e-9);
 }
 
-/* From h_max = 50 on [0, 600] (the pilots of a 600-long range), through
- * steps where cos sampled at 12.5 ~ 4 pi (and 25, 50) looks like a slow
- * curve: the step found is below the helix's scale and honest. */
+/* The pilots' first searches on ranges [0, L], L = 50 q, q = 1, 4, ...,
+ * 199 (17 pilots, h_max = L / 2R, up to 1658 periods): the searches start
+ * where the helix's differences are attenuated as 1/h and look straight,
+ * and pass steps that are near multiples of its period, where cos at the
+ * nodes t + i h / 2 looks like a slow curve at h, h / 2, h / 4, ... alike
+ * (the old search took 118 at L = 1000, order 2, and 201 = 64.0 pi at L =
+ * 4550, order 4: alpha' off by 0.95 with bars of 1e-11). Every search ends
+ * at a step below the helix's scale, with honest derivatives. */
 static void test_aliasing(void) {
+  int searches = 0, dishonest = 0;
   for (int p = 2; p <= 8; p += 2) {
     fk_diff d;
     CHECK(fk_diff_init(&d, p) == 0);
-    for (int k = 0; k < 17; k++) {
-      const double t = 600.0 * (k + 0.5) / 17;
-      fk_jet j;
-      CHECK(fk_step_search(&d, helix, NULL, t, 0, 600, 1, 600.0 / (2 * fk_diff_half_width(&d)),
-                           &j, NULL) == 0);
-      CHECK(j.h < 0.2);
-      CHECK(honest(&j, t));
+    for (int q = 1; q <= 199; q += 3) {
+      const double L = 50.0 * q;
+      for (int k = 0; k < 17; k++) {
+        const double t = L * (k + 0.5) / 17;
+        fk_jet j;
+        CHECK(fk_step_search(&d, helix, NULL, t, 0, L, 1, L / (2 * fk_diff_half_width(&d)), &j,
+                             NULL) == 0);
+        searches++;
+        if (!(j.h < 0.2 && honest(&j, t))) {
+          if (dishonest++ < 5) printf("order %d [0, %g] t %g: step %g dishonest\n", p, L, t, j.h);
+        }
+      }
     }
   }
+  printf("aliasing: %d of %d searches dishonest\n", dishonest, searches);
+  CHECK(dishonest == 0);
 }
 
 /* The check itself: at a step of the order of the period the jet is
