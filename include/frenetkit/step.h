@@ -14,9 +14,9 @@
  * candidate when it is verified, the next verified step is at most two
  * search steps smaller (a pair: the asymptotic range goes on below it), and
  * its jet is confirmed at h 2^(-1/4), a step off the grid of the others:
- * agreeing with it within both bars (a sinusoid sampled near multiples of
- * its period looks smooth at h, h / 2, h / 4, ... alike, so the check alone
- * cannot see that aliasing). Among the candidates the smallest merit is
+ * the jet there is verified and agrees with it within both bars (a
+ * sinusoid sampled near multiples of its period looks smooth at h, h / 2,
+ * h / 4, ... alike, so the check alone cannot see that aliasing). Among the candidates the smallest merit is
  * taken. The search stops past the best at a verified step whose bars are
  * rounding alone and whose merit is worse; or 2^12 below the best (2^40
  * when the best has no frame: a step far above the curve's scale makes

@@ -67,21 +67,15 @@ double fk_step_merit(const fk_jet *jet) {
  * h / 2; a sinusoid sampled near multiples of its period looks smooth at
  * all of those (the helix on [0, 4550], order 4, at h = 201.08 = 64.0 pi:
  * alpha' off by 0.95 with bars of 1e-11), but not at nodes t + i h OFF_GRID
- * / 2 unless the period also divides those. There the jet must agree with
- * the candidate within both bars and be verified, or at least have a frame:
- * a linear component's rounding at offsets with many bits can fail the
- * check at every step off the grid of powers of 2 (the fast helix (cos 50t,
- * sin 50t, t) shifted by -3.7, order 4), while an aliased jet's neighbour
- * off the grid has neither (its differences are attenuated as 1/h, within
- * their bars of 0). Returns 1 (confirmed), 0, or -1 (alpha not finite at a
- * node inside the range). */
+ * / 2 unless the period also divides those. There the jet must be verified
+ * and agree with the candidate within both bars. Returns 1 (confirmed), 0,
+ * or -1 (alpha not finite at a node inside the range). */
 static int off_grid(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, const fk_jet *cand,
                     double lo, double hi, int inside, double *bad_t) {
   fk_jet j;
   if (fk_diff_at_in(d, alpha, ctx, cand->t, cand->h * OFF_GRID, lo, hi, inside, &j, bad_t) != 0)
     return -1;
-  fk_frenet fr;
-  return agree(cand, &j) && (j.verified || fk_frenet_from_jet(&j, &fr) == 0);
+  return j.verified && agree(cand, &j);
 }
 
 int fk_step_search(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, double t,
