@@ -117,7 +117,7 @@ MUTANTS = [
      "    ideal = (0 * (smin > 0 ? smin : (smax < 0 ? smax : 0)) - R) * h;",
      either(CORE, CLI_CURVES), "a one-sided stencil not shifted into [lo, hi]: left central, off the range"),
     ("off_grid_off", "src/core/step.c",
-     "  return j.verified && agree(cand, &j);", "  return j.verified || 1;",
+     "  return j.verified && agree(cand, &j);", "  return agree(cand, cand);",
      CORE, "a candidate step is not confirmed at h 2^(-1/4), off its grid (aliasing passes)"),
     ("off_grid_unverified_ok", "src/core/step.c",
      "  return j.verified && agree(cand, &j);", "  return agree(cand, &j);",
