@@ -50,7 +50,10 @@ int fk_add_rmf_arrays(fk_vtk_poly *poly, const fk_frames *f, fk_rmf_summary *out
     if (k < FK_REPORT_INFLECTIONS) out->inflections[k] = all[k];
   }
   free(all);
-  out->closed = fk_vec3_dist(f->T[0], f->T[n - 1]) <= TANGENT_CLOSED;
+  /* an end without a tangent (speed zero within its bar: T = 0) cannot
+   * tell whether the tangent comes back; two of them are not "closed" */
+  out->closed = fk_vec3_norm(f->T[0]) > 0.5 && fk_vec3_norm(f->T[n - 1]) > 0.5 &&
+                fk_vec3_dist(f->T[0], f->T[n - 1]) <= TANGENT_CLOSED;
   if (normal) *normal = R;
   out->holonomy = out->closed ? fk_rmf_holonomy(f->T[0], R[0], f->T[n - 1], R[n - 1]) : NAN;
   return 0;
