@@ -95,7 +95,7 @@ int fk_step_search(const fk_diff *d, fk_alpha_fn alpha, const void *ctx, double 
       /* the larger step of a verified pair is a candidate, once confirmed
        * off the grid (the pair may skip one step: rounding that the probe
        * cannot see, as of a linear component at nodes whose spacing has
-       * many bits, fails every other step's check) */
+       * few bits, fails every other step's check) */
       if (k_last >= 0 && k - k_last <= 2 && last_merit < best_merit) {
         const int off = off_grid(d, alpha, ctx, &last, lo, hi, inside, bad_t);
         if (off < 0) return -1;
