@@ -119,8 +119,12 @@ int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec
   fk_status st = fk_rider_compute(&a->frames, a->rmf_normal, &r->opts, &out, &r->sum);
   if (st != FK_OK) {
     size_t i = r->sum.bad_sample;
-    fk_cli_error("rider physics: %s at sample %zu (t = %.17g)", fk_status_str(st), i,
-                 i < a->frames.n ? a->frames.t[i] : 0.0);
+    const double t = i < a->frames.n ? a->frames.t[i] : 0.0;
+    if (st == FK_EDEGENERATE) /* rider.h: every sample needs a unit tangent */
+      fk_cli_error("rider physics: sample %zu (t = %.17g) has no tangent (its speed is zero "
+                   "within its error bar); the rider's forces need one at every sample", i, t);
+    else
+      fk_cli_error("rider physics: %s at sample %zu (t = %.17g)", fk_status_str(st), i, t);
     return -1;
   }
   r->g[0] = out.g_vertical;
