@@ -79,7 +79,7 @@ static void test_parameter_scaling(void) {
 }
 
 /* The pilots' first searches on ranges [0, L], L = 50 q, q = 1, 4, ...,
- * 199 (17 pilots, h_max = L / 2R, up to 1658 periods): the searches start
+ * 199 (17 pilots, h_max = L / 2R, up to 1658 = 264 periods): the searches start
  * where the helix's differences are attenuated as 1/h and look straight,
  * and pass steps that are near multiples of its period, where cos at the
  * nodes t + i h / 2 looks like a slow curve at h, h / 2, h / 4, ... alike
