@@ -466,6 +466,16 @@ static double median(double *v, size_t n) {
 
 typedef struct kind_count { size_t runs, dishonest, useless, status; } kind_count;
 
+/* The truth machinery (random_curve.h) against a hand closed form at one
+ * point, within the truth's own rounding bound; returns that truth. */
+static rc_truth truth_matches(const rc_jet *j, double kappa, double tau) {
+  rc_truth tr;
+  rc_truth_of(j, &tr);
+  CHECK_NEAR(tr.kappa, kappa, tr.e_kappa);
+  CHECK_NEAR(tr.tau, tau, tr.e_tau);
+  return tr;
+}
+
 static void test_random_curves(void) {
   fk_rng_seed(FK_PROPERTY_SEED);
   static rc_curve curves[N_CURVES];
@@ -491,16 +501,11 @@ static void test_random_curves(void) {
    * closed forms, to the truth's own bound (which must itself be small) */
   {
     rc_jet j;
-    rc_truth tr;
     rc_jet_of(0.3, 0, &curves[0], &j);
-    rc_truth_of(&j, &tr);
-    CHECK_NEAR(tr.kappa, 2500.0 / 2501.0, tr.e_kappa);
-    CHECK_NEAR(tr.tau, 50.0 / 2501.0, tr.e_tau);
+    const rc_truth tr = truth_matches(&j, 2500.0 / 2501.0, 50.0 / 2501.0);
     CHECK(tr.e_kappa <= 1e-13 && tr.e_tau <= 1e-13);
     rc_jet_of(700, 0, &curves[1], &j);
-    rc_truth_of(&j, &tr);
-    CHECK_NEAR(tr.kappa, 1e-3, tr.e_kappa);
-    CHECK_NEAR(tr.tau, 0, tr.e_tau);
+    truth_matches(&j, 1e-3, 0);
   }
   /* FK_PROPERTY_DUMP="order curve copy" (copy 0..5 as in make_copies)
    * prints that run's samples, for replaying a failure. */
@@ -813,11 +818,8 @@ static run_stats check_single(const char *bug, const rc_def *def, double t0, dou
 static void regression_helix_shifted_to_1e4(void) {
   const rc_def def = {"helix", helix_alpha, helix_jet, NULL};
   rc_jet j;
-  rc_truth tr;
   helix_jet(10003, 0, NULL, &j);
-  rc_truth_of(&j, &tr);
-  CHECK_NEAR(tr.kappa, 0.8, tr.e_kappa); /* the truth machinery vs the hand closed form */
-  CHECK_NEAR(tr.tau, 0.4, tr.e_tau);
+  truth_matches(&j, 0.8, 0.4);
   check_single("regression_helix_shifted_to_1e4", &def, 10000, 10000 + 2 * FK_PI, 1000, 8, 1e-6);
 }
 
@@ -830,11 +832,8 @@ static void regression_helix_shifted_to_1e4(void) {
 static void regression_mixed_scale_10000t(void) {
   const rc_def def = {"mixed", mixed_alpha, mixed_jet, NULL};
   rc_jet j;
-  rc_truth tr;
   mixed_jet(1.3, 0, NULL, &j);
-  rc_truth_of(&j, &tr);
-  CHECK_NEAR(tr.kappa, 1 / (1 + 1e8), tr.e_kappa);
-  CHECK_NEAR(tr.tau, 1e4 / (1 + 1e8), tr.e_tau);
+  truth_matches(&j, 1 / (1 + 1e8), 1e4 / (1 + 1e8));
   for (int order = 2; order <= 8; order += 2)
     check_single("regression_mixed_scale_10000t", &def, 0, 2, 1000, order, order == 8 ? 1e-6 : 0);
 }
