@@ -297,6 +297,22 @@ static fk_status local_jet(chunk *c, double t, double h, fk_jet *jet) {
   return jet->verified ? FK_OK : recover(c, jet);
 }
 
+/* A sample of grid mode's ring (sweep_grid). */
+typedef struct ring_node {
+  fk_vec3 f;
+  double t;
+  int missing;
+} ring_node;
+
+/* Sample s of n, which may lie past an end, into x: a value that is not
+ * finite is missing there, and not finite at a sample of [t0, t1]. */
+static fk_status fill_node(chunk *c, long n, long s, ring_node *x) {
+  x->t = fk_curve_sample_t(c->t0, c->t1, n, s);
+  x->f = c->alpha(x->t, c->ctx);
+  x->missing = !finite3(x->f);
+  return x->missing && s >= 0 && s < n ? not_finite(c, x->t) : FK_OK;
+}
+
 /* Grid mode: alpha once per sample, kept in a ring of the 2 R k + 1 samples
  * that the current stencil spans (a few MB even at 10^7 samples), so the
  * stencils (and the check's midpoints, k being even) are samples and no
@@ -307,33 +323,18 @@ static fk_status sweep_grid(chunk *c) {
   const long R = fk_diff_half_width(d), k = (long)c->out->grid_stride, k2 = k / 2;
   const long n = (long)c->out->n, W = 2 * R * k + 1;
   const double h = c->out->step;
-  typedef struct node { fk_vec3 f; double t; int missing; } node;
-  node *ring = malloc((size_t)W * sizeof *ring);
+  ring_node *ring = malloc((size_t)W * sizeof *ring);
   if (!ring) return FK_ENOMEM;
   fk_status st = FK_OK;
   /* Ring slot of sample s: (s - i0 + R k) mod W. */
-  for (long s = c->i0 - R * k; s < c->i0 + R * k + 1; s++) {
-    node *x = &ring[s - c->i0 + R * k];
-    x->t = fk_curve_sample_t(c->t0, c->t1, n, s);
-    x->f = c->alpha(x->t, c->ctx);
-    x->missing = !finite3(x->f);
-    if (x->missing && s >= 0 && s < n) {
-      st = not_finite(c, x->t);
-      break;
-    }
-  }
+  for (long s = c->i0 - R * k; s < c->i0 + R * k + 1 && st == FK_OK; s++)
+    st = fill_node(c, n, s, &ring[s - c->i0 + R * k]);
   block b = {.c = c, .i0 = c->i0};
   for (long i = c->i0; i < c->i1 && st == FK_OK; i++) {
     const long centre = (i - c->i0 + R * k) % W; /* slot of sample i */
     if (i > c->i0) { /* sample i + R k replaces i - 1 - R k */
-      node *x = &ring[(i - c->i0 + 2 * R * k) % W];
-      x->t = fk_curve_sample_t(c->t0, c->t1, n, i + R * k);
-      x->f = c->alpha(x->t, c->ctx);
-      x->missing = !finite3(x->f);
-      if (x->missing && i + R * k < n) {
-        st = not_finite(c, x->t);
-        break;
-      }
+      st = fill_node(c, n, i + R * k, &ring[(i - c->i0 + 2 * R * k) % W]);
+      if (st != FK_OK) break;
     }
     fk_vec3 fbuf[FK_DIFF_MAX_FINE];
     double ebuf[FK_DIFF_MAX_FINE];
