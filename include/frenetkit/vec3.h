@@ -12,6 +12,7 @@
  *   double  fk_vec3_dist(fk_vec3 a, fk_vec3 b);
  *   int     fk_vec3_unit(fk_vec3 v, fk_vec3 *out);
  *   double  fk_vec3_max_abs(fk_vec3 v);                       (addition)
+ *   int     fk_vec3_isfinite(fk_vec3 v);                      (addition)
  *
  * Accuracy: eps below is DBL_EPSILON = 2^-52 (twice the unit roundoff).
  * add, sub, neg, scale are correctly rounded per component. dot and cross
@@ -67,6 +68,9 @@ int fk_vec3_unit(fk_vec3 v, fk_vec3 *out);
 
 /* max(|x|, |y|, |z|); NaN if any component is NaN. */
 double fk_vec3_max_abs(fk_vec3 v);
+
+/* 1 if every component is finite (neither infinite nor NaN), else 0. */
+int fk_vec3_isfinite(fk_vec3 v);
 
 #ifdef __cplusplus
 }

@@ -7,17 +7,14 @@
 #include "frenetkit/euler.h"
 #include "frenetkit/mat3.h"
 #include "frenetkit/so3.h"
-
-static int finite3(fk_vec3 v) {
-  return isfinite(v.x) && isfinite(v.y) && isfinite(v.z);
-}
+#include "frenetkit/vec3.h"
 
 int fk_attitude_from_frame(fk_vec3 nose, fk_vec3 left, fk_vec3 up,
                            fk_attitude *out) {
   const fk_euler_seq zyx = {{2, 1, 0}};
   fk_attitude a = {NAN, NAN, NAN, 0};
   int rc = -1;
-  if (finite3(nose) && finite3(left) && finite3(up)) {
+  if (fk_vec3_isfinite(nose) && fk_vec3_isfinite(left) && fk_vec3_isfinite(up)) {
     /* columns = the body axes in F0: the matrix of F3 (euler.h) */
     fk_mat3 R = fk_mat3_from_cols(nose, left, up);
     if (fk_so3_residual(R) <= FK_ATTITUDE_ORTH_TOL) {

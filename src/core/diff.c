@@ -294,8 +294,6 @@ fk_vec3 fk_diff_pool_two(fk_vec3 a, size_t na, fk_vec3 b, size_t nb) {
   return (fk_vec3){r[0], r[1], r[2]};
 }
 
-static int finite3(fk_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }
-
 /* The single-point evaluation (fk_diff_at_in): alpha at a node, with the
  * range rule. Returns 0 (finite), 1 (not finite outside [lo, hi]: the
  * stencil must move inside) or -1 (not finite inside: *bad gets it). */
@@ -308,7 +306,7 @@ typedef struct point_eval {
 
 static int eval_node(point_eval *pe, double x, fk_vec3 *f) {
   *f = pe->alpha(x, pe->ctx);
-  if (finite3(*f)) return 0;
+  if (fk_vec3_isfinite(*f)) return 0;
   if (x >= pe->lo && x <= pe->hi) {
     pe->bad_t = x;
     return -1;

@@ -79,10 +79,6 @@ static int cmp_double(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
-static int finite3(fk_vec3 v) {
-  return isfinite(v.x) && isfinite(v.y) && isfinite(v.z);
-}
-
 /* s(t_i) from the speed v and its rate v'. */
 static void integrate_arclength(fk_frames *f) {
   f->arclength[0] = 0.0;
@@ -309,7 +305,7 @@ typedef struct ring_node {
 static fk_status fill_node(chunk *c, long n, long s, ring_node *x) {
   x->t = fk_curve_sample_t(c->t0, c->t1, n, s);
   x->f = c->alpha(x->t, c->ctx);
-  x->missing = !finite3(x->f);
+  x->missing = !fk_vec3_isfinite(x->f);
   return x->missing && s >= 0 && s < n ? not_finite(c, x->t) : FK_OK;
 }
 
@@ -563,7 +559,7 @@ fk_status fk_frames_compute(fk_alpha_fn alpha, const void *ctx, double t0,
 static fk_status check_track(const double *t, const fk_vec3 *p, size_t n, size_t *bad) {
   for (size_t i = 0; i < n; i++) {
     *bad = i;
-    if (!isfinite(t[i]) || !finite3(p[i])) return FK_ENONFINITE;
+    if (!isfinite(t[i]) || !fk_vec3_isfinite(p[i])) return FK_ENONFINITE;
     if (i && !(t[i] > t[i - 1])) return FK_EINVAL;
   }
   *bad = n;

@@ -28,10 +28,6 @@ typedef struct work {
   void *block;
 } work;
 
-static int finite3(fk_vec3 v) {
-  return isfinite(v.x) && isfinite(v.y) && isfinite(v.z);
-}
-
 /* Outputs the caller did not ask for live in one scratch block. */
 static fk_status work_init(work *w, const fk_rider *out, size_t n) {
   size_t nd = 0, nv = 0, nb = 0;
@@ -220,10 +216,10 @@ static fk_status rider_frames(const fk_frames *f, const fk_vec3 *rmf,
     if (o->up) {
       fk_vec3 u = o->up[i];
       fk_vec3 p = fk_vec3_sub(u, fk_vec3_scale(T, fk_vec3_dot(u, T)));
-      if (!finite3(u) ||
+      if (!fk_vec3_isfinite(u) ||
           !(fk_vec3_norm(p) > UP_PARALLEL_TOL * fk_vec3_norm(u))) {
         s->bad_sample = i;
-        return finite3(u) ? FK_EINVAL : FK_ENONFINITE;
+        return fk_vec3_isfinite(u) ? FK_EINVAL : FK_ENONFINITE;
       }
       fk_vec3_unit(p, &up);
       if (rmf) {
@@ -364,10 +360,10 @@ static fk_status frames_usable(const fk_frames *f, const fk_vec3 *rmf,
                                const fk_rider_opts *o, size_t *bad) {
   for (size_t i = 0; i < f->n; i++) {
     *bad = i;
-    if (!finite3(f->point[i]) || !finite3(f->T[i]) ||
+    if (!fk_vec3_isfinite(f->point[i]) || !fk_vec3_isfinite(f->T[i]) ||
         !isfinite(f->curvature[i]) || !isfinite(f->speed[i]) || !isfinite(f->speed_rate[i]) ||
         !isfinite(f->arclength[i]) || !isfinite(f->t[i]) ||
-        (rmf && !finite3(rmf[i])) || (!f->degenerate[i] && !finite3(f->N[i])))
+        (rmf && !fk_vec3_isfinite(rmf[i])) || (!f->degenerate[i] && !fk_vec3_isfinite(f->N[i])))
       return FK_ENONFINITE;
     if (!(fk_vec3_norm(f->T[i]) > 0.5)) return FK_EDEGENERATE;
     if (rmf && !o->up) {

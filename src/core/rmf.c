@@ -26,10 +26,6 @@
  * k k / (1 + a.b) then has an error ~ eps / sqrt(1 + a.b) <= 1e-12. */
 #define ANTIPARALLEL_TOL 1e-8
 
-static int finite3(fk_vec3 v) {
-  return isfinite(v.x) && isfinite(v.y) && isfinite(v.z);
-}
-
 static int is_zero3(fk_vec3 v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; }
 
 /* Reflection of v in the plane normal to the unit vector u. */
@@ -76,10 +72,10 @@ static int coincident(fk_vec3 a, fk_vec3 b, fk_vec3 d) {
 
 fk_status fk_rmf_compute(const fk_vec3 *point, const fk_vec3 *T, size_t n,
                          fk_vec3 r0, fk_vec3 *r_out, fk_vec3 *s_out) {
-  if (n == 0 || !point || !T || !r_out || !finite3(r0)) return FK_EINVAL;
+  if (n == 0 || !point || !T || !r_out || !fk_vec3_isfinite(r0)) return FK_EINVAL;
   size_t first = n; /* the first sample with a tangent */
   for (size_t i = 0; i < n; i++) {
-    if (!finite3(point[i]) || !finite3(T[i])) return FK_ENONFINITE;
+    if (!fk_vec3_isfinite(point[i]) || !fk_vec3_isfinite(T[i])) return FK_ENONFINITE;
     if (first == n && !is_zero3(T[i])) first = i;
   }
   if (first == n) return FK_EDEGENERATE;
@@ -122,7 +118,7 @@ fk_status fk_rmf_compute(const fk_vec3 *point, const fk_vec3 *T, size_t n,
 
 double fk_rmf_holonomy(fk_vec3 T0, fk_vec3 r0, fk_vec3 Tn, fk_vec3 rn) {
   fk_vec3 t0, tn, a, b;
-  if (!finite3(r0) || !finite3(rn) || !fk_vec3_unit(T0, &t0) || !fk_vec3_unit(Tn, &tn))
+  if (!fk_vec3_isfinite(r0) || !fk_vec3_isfinite(rn) || !fk_vec3_unit(T0, &t0) || !fk_vec3_unit(Tn, &tn))
     return NAN;
   if (!min_rotate(tn, t0, rn, &rn)) return NAN;
   /* the parts normal to t0, with fk_rmf_compute's rule for "parallel" */

@@ -90,3 +90,5 @@ int fk_vec3_unit(fk_vec3 v, fk_vec3 *out) {
   if (out) *out = fk_vec3_make(v.x / n, v.y / n, v.z / n);
   return 1;
 }
+
+int fk_vec3_isfinite(fk_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }

@@ -31,6 +31,10 @@ static void test_exact_ops(void) {
   CHECK(c.x == -3 && c.y == 18 && c.z == 13);
   CHECK(fk_vec3_max_abs(b) == 6);
   CHECK(isnan(fk_vec3_max_abs(fk_vec3_make(1, NAN, 2))));
+  CHECK(fk_vec3_isfinite(fk_vec3_make(-DBL_MAX, 0, DBL_TRUE_MIN)));
+  CHECK(!fk_vec3_isfinite(fk_vec3_make(1, 2, INFINITY)));
+  CHECK(!fk_vec3_isfinite(fk_vec3_make(NAN, 2, 3)));
+  CHECK(!fk_vec3_isfinite(fk_vec3_make(1, -INFINITY, 3)));
 }
 
 /* e1 x e2 = e3 and cyclically: the orientation convention of (23.12). */
