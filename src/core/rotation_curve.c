@@ -16,10 +16,6 @@ static int range_ok(double t0, double t1, size_t n) {
          t0 < t1;
 }
 
-static int vec_finite(fk_vec3 v) {
-  return isfinite(v.x) && isfinite(v.y) && isfinite(v.z);
-}
-
 static const double *params_or_defaults(const fk_curve *c, const double *params,
                                         double *buf) {
   if (params) return params;
@@ -37,7 +33,7 @@ fk_status fk_rotcurve_check_ball(const fk_curve *c, const double *params,
   double m = 0.0;
   for (size_t i = 0; i < n; i++) {
     fk_vec3 a = c->alpha(fk_curve_sample_t(t0, t1, (long)n, (long)i), p);
-    if (!vec_finite(a)) return FK_ENONFINITE;
+    if (!fk_vec3_isfinite(a)) return FK_ENONFINITE;
     double r = fk_vec3_norm(a);
     if (r > m) m = r;
   }
@@ -77,7 +73,7 @@ fk_status fk_rotcurve_sample(fk_alpha_fn alpha, const void *ctx, double t0,
   for (size_t i = 0; i < n; i++) {
     double t = fk_curve_sample_t(t0, t1, (long)n, (long)i);
     fk_vec3 a = alpha(t, ctx);
-    if (!vec_finite(a)) {
+    if (!fk_vec3_isfinite(a)) {
       fk_rotcurve_free(&r);
       return FK_ENONFINITE;
     }
@@ -166,7 +162,7 @@ fk_quat fk_stereo_unproject(fk_vec3 y, fk_quat pole) {
   fk_quat pu, r;
   if (!fk_quat_unit(pole, &pu) || isnan(y.x) || isnan(y.y) || isnan(y.z))
     return fk_quat_make(NAN, NAN, NAN, NAN);
-  if (!vec_finite(y)) return pu; /* the point at infinity */
+  if (!fk_vec3_isfinite(y)) return pu; /* the point at infinity */
   double s = fk_vec3_norm(y);
   if (s <= 1.0) {
     double s2 = s * s;

@@ -16,8 +16,6 @@
 
 static int range_ok(double a, double b) { return isfinite(a) && isfinite(b) && a < b; }
 
-static int vec_finite(fk_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }
-
 static fk_vec3 vec_abs(fk_vec3 v) { return fk_vec3_make(fabs(v.x), fabs(v.y), fabs(v.z)); }
 
 size_t fk_surface_index(const fk_surface *s, size_t i, size_t j) { return i * s->nv + j; }
@@ -130,7 +128,7 @@ fk_status fk_surface_sample(const fk_curve *gamma_alpha, const double *gparams,
   for (size_t j = 0; j < nv; j++) {
     fk_vec3 e;
     b[j] = beta(out->v[j], bctx);
-    if (!vec_finite(b[j]) || deriv1(&d, beta, bctx, out->v[j], &db[j], &e) != 0) {
+    if (!fk_vec3_isfinite(b[j]) || deriv1(&d, beta, bctx, out->v[j], &db[j], &e) != 0) {
       st = FK_ENONFINITE;
       goto done;
     }
@@ -205,7 +203,7 @@ fk_status fk_surface_sample_fn(fk_surface_fn f, const void *ctx, double u0,
       double u = out->u[i], v = out->v[j];
       fk_vec3 x = f(u, v, ctx), xu, xv, eu, ev;
       slice_ctx su = {f, ctx, v}, sv = {f, ctx, u};
-      if (!vec_finite(x) || deriv1(&d, slice_u, &su, u, &xu, &eu) != 0 ||
+      if (!fk_vec3_isfinite(x) || deriv1(&d, slice_u, &su, u, &xu, &eu) != 0 ||
           deriv1(&d, slice_v, &sv, v, &xv, &ev) != 0) {
         fk_surface_free(out);
         return FK_ENONFINITE;
