@@ -20,9 +20,11 @@
  * the format from it; names are compared without regard to case):
  *
  *   xyz       x,y,z            or  t,x,y,z      metres; t (or time) seconds
+ *                                                  (or ISO 8601: Times below)
  *   geodetic  lat,lon,h        or  time,lat,lon,h
  *             degrees, degrees, metres above the ellipsoid; time (or t) in
- *             seconds; lat must lie in [-90, 90], lon is any finite value
+ *             seconds or ISO 8601 (Times, below); lat must lie in [-90, 90],
+ *             lon is any finite value
  *             (wrapping it is the converter's business: this module returns
  *             lat, lon, h as read, never east-north-up)
  *   nl2       "No." "PosX" "PosY" "PosZ" "FrontX" "FrontY" "FrontZ"
@@ -58,12 +60,24 @@
  * underflows becomes the nearest double (0 or subnormal), one that overflows
  * is an error (not finite).
  *
+ * Times. A field of the time column (t or time) that is not a number is
+ * read as an ISO 8601 / RFC 3339 date-time by fk_iso8601_parse
+ * (frenetkit/iso8601.h: 2024-05-01T12:00:00.25Z, a space for the T, offsets
+ * +hh:mm, +hhmm, +hh; no zone is UTC), giving seconds since
+ * 1970-01-01T00:00:00Z; numbers and date-times may be mixed in one column
+ * (a number is then taken as seconds since 1970 too: the column is one
+ * scale). Such values are about 1.8e9 s in 2026, where a double's spacing is
+ * 2^-22 s (0.24 microseconds): the precision left for the differences.
+ * A field that is neither a number nor a valid date-time (2023-02-29, hour
+ * 25, trailing characters) is an error naming the line and the field.
+ *
  * Checks, each an error naming FILE:LINE (the line of the offending row,
  * 1-based, counting every line of the file including skipped ones):
  *   - the header does not match the format asked for (the message lists what
  *     was expected), or with FK_TRACK_AUTO matches none;
- *   - a row has the wrong number of fields; a field is empty, not a number,
- *     or not finite (the message names the field by number and column);
+ *   - a row has the wrong number of fields; a field is empty, not a number
+ *     (in the time column: neither a number nor an ISO 8601 date-time), or
+ *     not finite (the message names the field by number and column);
  *   - geodetic: lat outside [-90, 90];
  *   - a time that does not exceed the previous row's (both lines named);
  *   - a repeated point: a row equal to the previous one (exactly, in every

@@ -6,6 +6,8 @@
  * is allocated once), then each line is split and parsed in place. */
 #include "frenetkit/track_table.h"
 
+#include "frenetkit/iso8601.h"
+
 #include <errno.h>
 #include <float.h>
 #include <math.h>
@@ -381,6 +383,10 @@ static int parse_row(const parser *ps, const schema *sc, span hdrf[],
     span h = field_text(hdrf[c]);
     int r = parse_number(x, &v[c]);
     if (r == NUM_OK) continue;
+    /* The time column: a date-time if not a number. */
+    int is_time = sc->has_time && c == 0;
+    if (is_time && r == NUM_BAD && fk_iso8601_parse(x.s, x.n, &v[c]) == 0)
+      continue;
     int shown = x.n > SHOW_MAX ? SHOW_MAX : (int)x.n;
     switch (r) {
     case NUM_EMPTY:
@@ -395,8 +401,9 @@ static int parse_row(const parser *ps, const schema *sc, span hdrf[],
            (int)h.n, h.s, FIELD_MAX);
       break;
     default:
-      fail(ps, line, "field %d (%.*s) '%.*s' is not a number", c + 1,
-           (int)h.n, h.s, shown, x.s);
+      fail(ps, line, "field %d (%.*s) '%.*s' is not a number%s", c + 1,
+           (int)h.n, h.s, shown, x.s,
+           is_time ? " or an ISO 8601 date-time" : "");
       break;
     }
     return -1;

@@ -1,5 +1,5 @@
 /* test_track_table.c -- track tables: every format with and without time,
- * detection, NoLimits 2's axes mapped to z-up, every error with its exact
+ * detection, NoLimits 2's axes mapped to z-up, ISO 8601 times, every error with its exact
  * message and line, CRLF / BOM / comments, files.
  *
  * Truths: the values a row must give are the C literals of its text (the
@@ -462,6 +462,65 @@ static void test_format_names(void) {
   fk_track_table_free(NULL);
 }
 
+/* The time column accepts ISO 8601 date-times (iso8601.h), mixed with
+ * numbers (seconds since 1970). Truths: 2024-05-01T12:00:00Z = 1714564800
+ * and 2023-11-14T22:13:20Z = 1700000000 (Python's calendar.timegm). */
+static void test_iso_times(void) {
+  fk_track_table t;
+  CHECK(parse("t,x,y,z\n2024-05-01T12:00:00Z,0,0,0\n"
+              "2024-05-01T12:00:00.5Z,1,0,0\n"
+              "2024-05-01 14:00:01+02:00,2,0,0\n"
+              "\"2024-05-01t12:00:02z\",3,0,0\n",
+              FK_TRACK_AUTO, 4, &t) == FK_OK);
+  CHECK(t.format == FK_TRACK_XYZ && t.has_time && t.n == 4);
+  CHECK(t.time[0] == 1714564800 && t.time[1] == 1714564800.5 &&
+        t.time[2] == 1714564801 && t.time[3] == 1714564802);
+  CHECK(vec_eq(t.p[3], 3, 0, 0));
+  fk_track_table_free(&t);
+
+  /* Mixed: numbers and date-times on one scale, CRLF, a comment. */
+  CHECK(parse("time,lat,lon,h\r\n1700000000,47.1,8.5,400\r\n"
+              "# the logger switched format\r\n"
+              " 2023-11-14T22:13:21Z ,47.2,8.5,401\r\n"
+              "1700000002.25,47.3,8.5,402\r\n"
+              "2023-11-14T23:13:23.125+01:00,47.4,8.5,403\r\n",
+              FK_TRACK_AUTO, 4, &t) == FK_OK);
+  CHECK(t.format == FK_TRACK_GEODETIC && t.n == 4);
+  CHECK(t.time[0] == 1700000000 && t.time[1] == 1700000001 &&
+        t.time[2] == 1700000002.25 && t.time[3] == 1700000003.125);
+  CHECK(t.line[1] == 4 && t.line[3] == 6);
+  fk_track_table_free(&t);
+
+  /* A bad date names its line and field. */
+  expect_error("t,x,y,z\n2024-05-01T12:00:00Z,0,0,0\n"
+               "2023-02-29T12:00:00Z,1,0,0\n",
+               FK_TRACK_AUTO, 1,
+               "t.csv:3: field 1 (t) '2023-02-29T12:00:00Z' is not a number "
+               "or an ISO 8601 date-time");
+  expect_error("Time,lat,lon,h\n# c\n2024-05-01T25:00:00Z,1,2,3\n",
+               FK_TRACK_AUTO, 1,
+               "t.csv:3: field 1 (Time) '2024-05-01T25:00:00Z' is not a "
+               "number or an ISO 8601 date-time");
+  expect_error("t,x,y,z\n2024-05-01T12:00:00Z junk,0,0,0\n", FK_TRACK_AUTO,
+               1, "t.csv:2: field 1 (t) '2024-05-01T12:00:00Z junk' is not a "
+               "number or an ISO 8601 date-time");
+  expect_error("t,x,y,z\nnoon,0,0,0\n", FK_TRACK_AUTO, 1,
+               "t.csv:2: field 1 (t) 'noon' is not a number or an ISO 8601 "
+               "date-time");
+  /* Only the time column: a date in x is not a number. */
+  expect_error("t,x,y,z\n0,2024-05-01T12:00:00Z,0,0\n", FK_TRACK_AUTO, 1,
+               "t.csv:2: field 2 (x) '2024-05-01T12:00:00Z' is not a number");
+  expect_error("x,y,z\n2024-05-01T12:00:00Z,0,0\n", FK_TRACK_AUTO, 1,
+               "t.csv:2: field 1 (x) '2024-05-01T12:00:00Z' is not a number");
+  /* The order check compares instants: 13:00+01:00 is 12:00Z. */
+  expect_error("t,x,y,z\n2024-05-01T12:00:00Z,0,0,0\n"
+               "2024-05-01T13:00:00+01:00,1,0,0\n",
+               FK_TRACK_AUTO, 1,
+               "t.csv:3: time '2024-05-01T13:00:00+01:00' is not after "
+               "'2024-05-01T12:00:00Z' on line 2: time must increase "
+               "strictly");
+}
+
 int main(void) {
   test_xyz();
   test_geodetic();
@@ -475,5 +534,6 @@ int main(void) {
   test_numbers_round_like_strtod();
   test_files();
   test_format_names();
+  test_iso_times();
   return fk_check_failures();
 }
