@@ -71,6 +71,7 @@ if(FK_WITH_VTK)
   add_subdirectory(src/vtk)
   add_subdirectory(src/expr)
   add_subdirectory(src/geo)
+  add_subdirectory(src/gpx)
   add_subdirectory(src/cli)
   # The geodesic, rhumb and aircraft commands use the GeographicLib adapter.
   target_link_libraries(frenetkit_cli PRIVATE frenetkit_geo)

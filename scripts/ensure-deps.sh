@@ -10,6 +10,7 @@ PACKAGES=(
   paraview-dev paraview python3-paraview  # VTK (ParaView's copy), pvpython
   python3-numpy xvfb xauth                # ParaView tests, headless
   libgeographiclib-dev libmuparser-dev    # reference values, expressions
+  libexpat1-dev                           # GPX input (frenetkit_gpx)
   valgrind
 )
 # libvtk9-dev conflicts with ParaView's VTK: installing it removes

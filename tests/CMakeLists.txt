@@ -1,6 +1,9 @@
 # One test program per module: tests/unit/test_<module>.c. Each exits with its
 # number of failures (the GeographicLib convention).
 file(GLOB FK_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.c)
+# test_gpx needs the GPX reader (frenetkit_gpx: expat), built with the
+# text-I/O layer when FK_WITH_VTK is on; it is registered below.
+list(FILTER FK_UNIT_TESTS EXCLUDE REGEX "/test_gpx\\.c$")
 foreach(src ${FK_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/unit/check.c)
@@ -11,6 +14,14 @@ foreach(src ${FK_UNIT_TESTS})
 endforeach()
 if(FK_SANITIZE)
   target_compile_definitions(test_frames_property PRIVATE N_RANDOM=6)
+endif()
+if(TARGET frenetkit_gpx)
+  add_executable(test_gpx unit/test_gpx.c unit/check.c)
+  target_include_directories(test_gpx PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+  target_compile_options(test_gpx PRIVATE ${FK_WARNINGS})
+  target_link_libraries(test_gpx PRIVATE frenetkit::frenetkit_gpx)
+  add_test(NAME unit.test_gpx COMMAND test_gpx)
+  set_tests_properties(unit.test_gpx PROPERTIES TIMEOUT 300)
 endif()
 
 # Tests of the other layers live beside their own CMakeLists so that each

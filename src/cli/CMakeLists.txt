@@ -7,7 +7,7 @@ set_target_properties(frenetkit_cli PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(frenetkit_cli PRIVATE FK_VERSION="${PROJECT_VERSION}")
 target_compile_options(frenetkit_cli PRIVATE ${FK_WARNINGS})
-target_link_libraries(frenetkit_cli PRIVATE frenetkit frenetkit_vtk frenetkit_expr)
+target_link_libraries(frenetkit_cli PRIVATE frenetkit frenetkit_vtk frenetkit_expr frenetkit_gpx)
 
 # The scene script's template (scene_template.py), embedded as bytes in a
 # generated header for scene.c; cmake re-runs when the template changes.

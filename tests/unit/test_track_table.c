@@ -1,6 +1,6 @@
 /* test_track_table.c -- track tables: every format with and without time,
- * detection, NoLimits 2's axes mapped to z-up, ISO 8601 times, every error with its exact
- * message and line, CRLF / BOM / comments, files.
+ * detection, NoLimits 2's axes mapped to z-up, ISO 8601 times, every error
+ * with its exact message and line, CRLF / BOM / comments, files.
  *
  * Truths: the values a row must give are the C literals of its text (the
  * parser must round exactly as strtod does, checked bit for bit on 3 x 10^5
