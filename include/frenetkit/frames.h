@@ -114,6 +114,8 @@ typedef struct fk_frames {
   unsigned char *unverified; /* 1 where no step passed the check (diff.h):
                                 curvature_error, torsion_error, tangent_error
                                 and frame_error are then +infinity */
+  double *half_span; /* the jet's h: the step (curves), or the half-span of
+                        the sample's window in parameter units (tracks) */
   /* summary */
   size_t degenerate_count, unverified_count;
   double so3_residual_max; /* max over regular samples of fk_so3_residual */

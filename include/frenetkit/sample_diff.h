@@ -15,8 +15,16 @@
  *                              size_t i, int order, long k, double *work,
  *                              fk_sample_jet *out);
  *   void      fk_sample_bound(fk_sample_jet *sj, fk_vec3 sigma);
- *   long      fk_sample_choose_half_window(const double *t, const fk_vec3 *p,
- *                                          size_t n, int order, double *work);
+ *   void      fk_sample_bound_wide(fk_sample_jet *sj, const fk_sample_jet *wide,
+ *                                  int nwide, fk_vec3 sigma, int order);
+ *   double    fk_sample_score(const fk_sample_jet *sj);
+ *   fk_sample_search *fk_sample_search_new(size_t n, int order);
+ *   void      fk_sample_search_free(fk_sample_search *s);
+ *   int       fk_sample_best_jet(fk_sample_search *s, const double *t,
+ *                                const fk_vec3 *p, size_t n, size_t i,
+ *                                fk_vec3 sigma, fk_sample_jet *out, long *k_used);
+ *   void      fk_sample_pool_noise(const double *t, const fk_vec3 *p, size_t n,
+ *                                  int order, fk_vec3 *block_sigma, fk_vec3 *overall);
  *
  * Method. Order p (2, 4, 6, 8) fits polynomials of degree g = p + 2, so the
  * third derivative (what torsion needs) has truncation O(H^p) over a window
@@ -75,34 +83,46 @@
  * Bound per component and derivative m = 0..3 (fk_sample_bound):
  *   |D_g - alpha^(m)| <= 2 |D_g - D_q| + K sigma (||w_g|| + 2 ||w_g - w_q||).
  *
- * Window (FK_SAMPLE_WINDOW_AUTO, fk_sample_choose_half_window). Candidates
- * k = k_min, then growing by a factor ~1.4, while the window has at most
- * n/4 samples (no fixed cap: the cost per sample is bounded by
- * FK_SAMPLE_MAX_HALF_NODES, and on uniform stamps by the reuse), and its
- * half-span stays below FK_SAMPLE_SPAN_CAP L (orders 6, 8) or
- * FK_SAMPLE_SPAN_CAP_LOW L (orders 2, 4), L = |alpha'| / max(|alpha''|,
- * sqrt(|alpha'| |alpha'''|)) the length over which the curve turns
- * (diff.h), measured at each pilot from the minimal window: inside that,
- * the truncation estimate is in its asymptotic range (order 8's clean
- * stencils span 0.34 L each side, diff.h, and are covered at 10^5 samples;
- * the cap is validated by tests/unit/test_frames_samples.c at every order).
- * The lower orders' asymptotic range is wider: for a curve with a
- * singularity at distance L, the degree g fit's error is led by
- * alpha^(g+1) H^(g+1) times the monic Legendre constant ~ 2^-(g+1), so
- * |T_q / T_g| ~ (g+2)(g+3) (H/L)^2 / (4 (g+2)(g+3)) = (H/L)^2 / 4, 0.09 at
- * H = 0.6 L, inside the needed 1/2 at every order; 0.6 L is what heavy
- * noise needs at order 4 (sigma = 1e-3 of a helix of radius 2 at 2000
- * samples a turn: k = 150, 0.47 L), and order 8 keeps the validated 0.35.
- * At 33 pilot samples (spread over the track) each candidate's bar on
- * curvature + torsion (frenet.h, from the jet's bars, the noise pooled over
- * the 64 samples around the pilot) is computed; the k with the fewest
- * pilots without a frame (kappa = 0 within its bar), then the smallest
- * median bar, wins (so on heavy noise the window widens until the
- * curvature is resolved, even where every bar is large). One k serves the whole track (a track whose noise or scale
- * changes along it gets the median's choice; per-sample k is a possible
- * extension). On noisy data the bar falls with k (the noise gain falls
- * like k^-(m+1/2)) until the truncation grows, so AUTO widens the window
- * exactly as far as it pays.
+ * Window (FK_SAMPLE_WINDOW_AUTO: fk_sample_best_jet, each sample its own).
+ * Candidates: NONE (the interpolant, bounded as above), then k = k_min
+ * growing by sqrt(2), while 2k + 1 <= n (the cost per window is bounded
+ * by FK_SAMPLE_MAX_HALF_NODES, and on uniform stamps by the reuse). A
+ * least-squares candidate's bias is bounded from the next
+ * FK_SAMPLE_MAX_WIDE candidates, H_q = rho_q H (fk_sample_bound_wide):
+ * in the asymptotic range the bias grows as T(rho H) ~ rho^p T(H), so
+ * |T(H)| <= |T(rho H) - T(H)| / (rho^p - 1), and |T(rho H) - T(H)| <=
+ * |D_H - D_rhoH| + K s (||w_H|| + ||w_rhoH||) (the degree g + 2 reference
+ * is not needed, and its noise, 2 ||w_g - w_q|| ~ 5 ||w_g||, is not paid).
+ * p is the theory's g + 1 - m unless the data show less: the growth of
+ * consecutive differences along the chain (lower bound over upper) gives
+ * an exponent, clamped below by the C2 floor (a track of clothoids: the
+ * third derivative jumps at the joins; p = 3 - m for m <= 1, else 1); a
+ * growth faster than the theory allows is taken as no power law (a bias
+ * that changes sign between the widths) and gets the floor; a growth the
+ * noise hides keeps the theory's p (the bias is then within the noise).
+ * The largest bound over the wider windows is taken (a coincidence at one
+ * width cannot hide the bias from all). Then the bar must agree with every
+ * narrower candidate already bounded, NONE always among them: where |D -
+ * D_j| > err + err_j the truth is provably outside, and err becomes |D -
+ * D_j| + err_j (this catches a fit across a join, whose error kernel is
+ * not monotone in H). A candidate whose half-span exceeds
+ * FK_SAMPLE_SPAN_CAP L (orders 6, 8) or FK_SAMPLE_SPAN_CAP_LOW L (orders
+ * 2, 4), L = |alpha'| / max(|alpha''|, sqrt(|alpha'| |alpha'''|)) from the
+ * widest jet's derivatives less their noise (what the noise cannot
+ * explain), is not bounded (outside the asymptotic range). The candidate
+ * with the smallest fk_sample_score wins: the relative bar of the
+ * curvature plus that of the torsion (capped at 1), a finite rank for
+ * samples without a frame, so noisy stretches widen the window until the
+ * curvature is resolved and clean ones keep the narrow windows. The search
+ * stops 3 candidates past the best (8 while none has a frame), prunes a
+ * candidate whose score against its next neighbour alone cannot win, and
+ * starts 2 candidates below the previous sample's choice except at every
+ * 16th sample (the choice changes slowly; the result does not depend on
+ * the threads). Measured on the noisy helices of test_frames_samples.c:
+ * bars 2.5x tighter than the same-window bound at the same k, every
+ * interior sample with a frame (the one window per track of before left
+ * 4% without); cost ~15-25 us a sample (10-20 windows), against ~2.5 us
+ * for one fixed window.
  *
  * Parameter. Gaussian noise is independent between samples only if t is
  * time. With the chord-length parameter (the CLI's default without
@@ -138,6 +158,11 @@
 #define FK_SAMPLE_SPAN_CAP_LOW 0.6  /* orders 2 and 4 */
 /* The largest fit degree (order 8: g + 2 = 12). */
 #define FK_SAMPLE_MAX_DEGREE 12
+/* K: the noise is bounded by K measured standard deviations (diff.c's
+ * NOISE_K explains the number). */
+#define FK_SAMPLE_NOISE_K 6.0
+/* The most wider windows fk_sample_bound_wide compares a window with. */
+#define FK_SAMPLE_MAX_WIDE 3
 
 typedef struct fk_sample_opts {
   int order;        /* 2, 4, 6 or 8 */
@@ -146,8 +171,11 @@ typedef struct fk_sample_opts {
 } fk_sample_opts;
 
 typedef struct fk_sample_info {
-  long half_window;  /* the one used (chosen, or as given; the minimal one for NONE) */
-  int smoothed;      /* 1 if the fit is a least-squares one (more nodes than the degree needs) */
+  long half_window;  /* the one used (as given; the minimal one for NONE;
+                        AUTO: the median of the samples' choices) */
+  long half_window_min, half_window_max; /* the range of the samples' windows */
+  int smoothed;      /* 1 if some sample's fit is a least-squares one (more
+                        nodes than the degree needs) */
   fk_vec3 noise;     /* the measured noise level of the positions (rms, per component) */
   size_t bad_index;  /* on FK_EINVAL / FK_ENONFINITE: the sample at fault
                         (non-finite, or t not increasing); n if the fault is
@@ -160,7 +188,10 @@ typedef struct fk_sample_info {
 typedef struct fk_sample_jet {
   fk_jet jet;
   double gain[4];
-  fk_vec3 floor; /* the least sigma charged: the fit's own rounding */
+  double fit_gain[4]; /* ||w_g|| alone: the fit's own noise gain */
+  fk_vec3 reuse[4];   /* the part of trunc a reused window's node mismatch
+                         adds (0 when the weights were made afresh) */
+  fk_vec3 floor;      /* the least sigma charged: the fit's own rounding */
 } fk_sample_jet;
 
 /* The fewest samples a track needs for order o: the minimal window, g + 3
@@ -221,10 +252,43 @@ int fk_sample_jet_at(const double *t, const fk_vec3 *p, size_t n, size_t i, int 
  * (a few eps of the window's spread of values). */
 void fk_sample_bound(fk_sample_jet *sj, fk_vec3 sigma);
 
-/* The half window AUTO uses for this track (see Window above); k_min when
- * no wider candidate fits. work: fk_sample_work_doubles(n) doubles, zeroed
- * as for fk_sample_jet_at. n >= fk_sample_min_points. */
-long fk_sample_choose_half_window(const double *t, const fk_vec3 *p, size_t n, int order,
-                                  double *work);
+/* Set err[0..3] of sj (half-span H) from the jets wide[0..nwide) of wider
+ * windows at the same sample (half-spans rho H, rho > 1; see Window
+ * above): per component and m, the largest over the wide jets of
+ *   2 (|D_H - D_rhoH| + K s ||w_H|| + K s ||w_rhoH||) / (rho^(g+1-m) - 1),
+ * plus K s ||w_H||; s = max(sigma, floor), g = order + 2, ||w|| the fits'
+ * own gains (fit_gain); the reuse mismatch of every window is added as in
+ * fk_sample_bound. */
+void fk_sample_bound_wide(fk_sample_jet *sj, const fk_sample_jet *wide, int nwide,
+                          fk_vec3 sigma, int order);
+
+/* How well a bounded jet resolves the frame, smaller is better (AUTO's
+ * ranking): kappa_err / kappa + min(tau_err / |tau|, 1) where the frame
+ * exists; else 1e3 + kappa_err / kappa (no curvature), or 1e6 +
+ * speed_err / speed (no tangent), each capped, so that every jet has a
+ * finite rank. */
+double fk_sample_score(const fk_sample_jet *sj);
+
+/* AUTO's per-sample search (see Window above): the candidates' weight
+ * caches for a track of n samples and this order. One per thread. NULL
+ * for a bad order, n below the minimal window, or no memory. */
+typedef struct fk_sample_search fk_sample_search;
+fk_sample_search *fk_sample_search_new(size_t n, int order);
+void fk_sample_search_free(fk_sample_search *s); /* NULL: no-op */
+
+/* The bounded jet of sample i with the best score among the candidates
+ * (see Window above), sigma the noise pooled around i; *k_used gets its
+ * half window (FK_SAMPLE_WINDOW_NONE for interpolation). Returns 0, or -1
+ * if no candidate's nodes carry the fit (*out untouched). */
+int fk_sample_best_jet(fk_sample_search *s, const double *t, const fk_vec3 *p, size_t n,
+                       size_t i, fk_vec3 sigma, fk_sample_jet *out, long *k_used);
+
+/* The noise sigma of each block of 64 samples [64 b, 64 b + 64): the rms of
+ * its probes (fk_sample_probe), a short last block (under 32) pooled with
+ * the one before; block_sigma has ceil(n / 64) entries. *overall (if not
+ * NULL) gets the rms over the whole track. Depends on the data only (not
+ * on threads). n >= fk_sample_min_points. */
+void fk_sample_pool_noise(const double *t, const fk_vec3 *p, size_t n, int order,
+                          fk_vec3 *block_sigma, fk_vec3 *overall);
 
 #endif

@@ -39,7 +39,7 @@ void fk_frames_free(fk_frames *f) {
   free(f->torsion_error); free(f->speed); free(f->arclength); free(f->speed_rate);
   free(f->tangent_error); free(f->frame_error);
   free(f->quaternion); free(f->rotation_vector); free(f->darboux);
-  free(f->degenerate); free(f->unverified);
+  free(f->degenerate); free(f->unverified); free(f->half_span);
   memset(f, 0, sizeof *f);
 }
 
@@ -65,7 +65,8 @@ static int frames_alloc(fk_frames *f, size_t n) {
   f->darboux = malloc(n * sizeof *f->darboux);
   f->degenerate = malloc(n * sizeof *f->degenerate);
   f->unverified = malloc(n * sizeof *f->unverified);
-  if (f->unverified && f->t && f->point && f->T && f->N && f->B && f->curvature && f->torsion &&
+  f->half_span = malloc(n * sizeof *f->half_span);
+  if (f->unverified && f->half_span && f->t && f->point && f->T && f->N && f->B && f->curvature && f->torsion &&
       f->curvature_error && f->torsion_error && f->speed && f->arclength && f->speed_rate &&
       f->tangent_error && f->frame_error &&
       f->quaternion && f->rotation_vector && f->darboux && f->degenerate)
@@ -126,12 +127,14 @@ static fk_status choose_step(const fk_diff *d, fk_alpha_fn alpha, const void *ct
   return FK_OK;
 }
 
-/* A sampled track (fk_frames_from_samples): its data and window. */
+/* A sampled track (fk_frames_from_samples): its data, window and noise. */
 typedef struct sample_src {
   const double *t;
   const fk_vec3 *p;
   int order;
-  long k; /* half window, or FK_SAMPLE_WINDOW_NONE */
+  long k; /* half window, FK_SAMPLE_WINDOW_NONE or FK_SAMPLE_WINDOW_AUTO */
+  const fk_vec3 *block_sigma; /* fk_sample_pool_noise's, per 64 samples */
+  long *k_used;               /* each sample's half window (AUTO's choice) */
 } sample_src;
 
 /* One contiguous chunk [i0, i1) of the samples, swept by one thread. Its
@@ -152,9 +155,6 @@ typedef struct chunk {
   size_t degenerate_count, unverified_count;
   double so3_residual_max;
   int reports; /* the chunk the calling thread sweeps: it reports progress */
-  /* tracks: per 64-sample block b, the probes' sum of squares in units of
-   * the block's largest (probe_sums[6 b .. 6 b + 2], largest at + 3) */
-  double *probe_sums;
 } chunk;
 
 /* Store sample i from its jet. */
@@ -183,6 +183,7 @@ static void store(chunk *c, long i, const fk_jet *jet, fk_quat *last_q,
   f->frame_error[i] = fr.degenerate ? fr.T_error : fr.N_error;
   f->degenerate[i] = (unsigned char)fr.degenerate;
   f->unverified[i] = (unsigned char)!jet->verified;
+  f->half_span[i] = jet->h;
   if (fr.degenerate) {
     c->degenerate_count++;
     f->quaternion[i] = (fk_quat){0, 0, 0, 0};
@@ -235,9 +236,6 @@ typedef struct block {
   int n;
   fk_jet jets[BLOCK];
   unsigned char local[BLOCK];
-  /* tracks only: each jet's noise gains and floor (sample_diff.h) */
-  double gain[BLOCK][4];
-  fk_vec3 floor[BLOCK];
   fk_vec3 prev, prev_half; /* the previous block's pooled noise */
   int prev_n;
   fk_quat last_q;
@@ -254,13 +252,7 @@ static fk_status block_flush(block *b) {
   chunk *c = b->c;
   for (int j = 0; j < b->n; j++) {
     fk_jet *jet = &b->jets[j];
-    if (c->src) {
-      fk_sample_jet sj = {.jet = *jet, .floor = b->floor[j]};
-      memcpy(sj.gain, b->gain[j], sizeof sj.gain);
-      fk_sample_bound(&sj, noise);
-      *jet = sj.jet;
-      jet->verified = 1; /* a track's bars are sample_diff.h's */
-    } else if (!b->local[j]) {
+    if (!b->local[j]) {
       fk_diff_bound(c->d, jet, noise, noise_half);
       if (!jet->verified && recover(c, jet) != FK_OK) return FK_ENONFINITE;
     }
@@ -392,46 +384,43 @@ static fk_status sweep_direct(chunk *c) {
   return block_flush(&b);
 }
 
-/* Adds a probe to a running scaled sum of squares (no overflow: the sum
- * is kept in units of the largest value so far). */
-static void probe_add(double *ss, double *big, fk_vec3 e) {
-  const double v[3] = {e.x, e.y, e.z};
-  for (int c = 0; c < 3; c++) {
-    if (v[c] > big[c]) {
-      ss[c] = ss[c] * (big[c] / v[c]) * (big[c] / v[c]);
-      big[c] = v[c];
-    }
-    if (big[c] > 0) ss[c] += (v[c] / big[c]) * (v[c] / big[c]);
-  }
-}
-
-/* A track: each sample's jet from its window (sample_diff.h), the probes'
- * noise pooled over the same 64-sample blocks. A window whose nodes cannot
- * carry the fit leaves a zero jet, which frenet.h flags degenerate. The
- * work array is zeroed: its weight cache starts empty. */
+/* A track: each sample's jet from its window (sample_diff.h), bounded
+ * with the noise pooled over its 64-sample block; AUTO searches each
+ * sample's window (fk_sample_best_jet). A window whose nodes cannot carry
+ * the fit leaves a zero jet, which frenet.h flags degenerate. Each
+ * thread's weight caches start empty (zeroed). */
 static fk_status sweep_samples(chunk *c) {
   const sample_src *s = c->src;
-  double *work = calloc(fk_sample_work_doubles(s->k), sizeof *work);
-  if (!work) return FK_ENOMEM;
-  block b = {.c = c, .i0 = c->i0};
+  const size_t n = c->out->n;
+  const int search = s->k == FK_SAMPLE_WINDOW_AUTO;
+  fk_sample_search *ss = search ? fk_sample_search_new(n, s->order) : NULL;
+  double *work = search ? NULL : calloc(fk_sample_work_doubles(s->k), sizeof *work);
+  if (!ss && !work) return FK_ENOMEM;
+  fk_quat last_q = {0, 0, 0, 0};
+  int have_last = 0;
   for (long i = c->i0; i < c->i1; i++) {
-    if (b.n == BLOCK) block_flush(&b); /* a track's flush cannot fail */
-    const int j = b.n++;
+    const fk_vec3 sigma = s->block_sigma[i / BLOCK];
     fk_sample_jet sj;
-    if (fk_sample_jet_at(s->t, s->p, c->out->n, (size_t)i, s->order, s->k, work, &sj) != 0) {
-      const fk_vec3 probe = sj.jet.noise;
+    long k = s->k;
+    int rc;
+    if (search) {
+      rc = fk_sample_best_jet(ss, s->t, s->p, n, (size_t)i, sigma, &sj, &k);
+    } else {
+      rc = fk_sample_jet_at(s->t, s->p, n, (size_t)i, s->order, s->k, work, &sj);
+      if (rc == 0) fk_sample_bound(&sj, sigma);
+    }
+    if (rc != 0) {
       memset(&sj, 0, sizeof sj);
       sj.jet.t = s->t[i];
       sj.jet.d[0] = s->p[i];
-      sj.jet.noise = probe;
     }
-    double *ps = c->probe_sums + 6 * (i / BLOCK);
-    probe_add(ps, ps + 3, sj.jet.noise);
-    b.jets[j] = sj.jet;
-    memcpy(b.gain[j], sj.gain, sizeof sj.gain);
-    b.floor[j] = sj.floor;
+    sj.jet.verified = 1; /* a track's bars are sample_diff.h's */
+    s->k_used[i] = k;
+    store(c, i, &sj.jet, &last_q, &have_last);
+    if (c->reports && c->out->progress && (i - c->i0) % BLOCK == BLOCK - 1)
+      c->out->progress((double)(i + 1 - c->i0) / (double)(c->i1 - c->i0), c->out->progress_ctx);
   }
-  block_flush(&b);
+  fk_sample_search_free(ss);
   free(work);
   return FK_OK;
 }
@@ -572,24 +561,24 @@ static int valid_track_request(const fk_sample_opts *o, size_t n) {
   return need > 0 && n >= need && n <= FK_FRAMES_MAX_SAMPLES;
 }
 
-/* The noise level of the whole track: the rms of all its probes, from the
- * blocks' sums in index order, so it does not depend on the threads (for
- * fk_sample_info; the bars use the 64-sample blocks'). */
-static fk_vec3 track_noise(const double *sums, size_t nblocks, size_t n) {
-  double s[3] = {0, 0, 0}, big[3] = {0, 0, 0};
-  for (size_t q = 0; q < nblocks; q++)
-    for (int c = 0; c < 3; c++) {
-      const double b = sums[6 * q + 3 + (size_t)c];
-      if (!(b > 0)) continue;
-      if (b > big[c]) {
-        s[c] = s[c] * (big[c] / b) * (big[c] / b);
-        big[c] = b;
-      }
-      s[c] += sums[6 * q + (size_t)c] * (b / big[c]) * (b / big[c]);
-    }
-  const double inv_n = 1.0 / (double)n;
-  return (fk_vec3){big[0] * sqrt(s[0] * inv_n), big[1] * sqrt(s[1] * inv_n),
-                   big[2] * sqrt(s[2] * inv_n)};
+static int cmp_long(const void *a, const void *b) {
+  const long x = *(const long *)a, y = *(const long *)b;
+  return (x > y) - (x < y);
+}
+
+/* The windows used, for fk_sample_info: their median and range, NONE
+ * counted as the minimal window it interpolates on. Sorts k. */
+static void windows_used(long *k, size_t n, long kmin, fk_sample_info *info) {
+  size_t fits = 0;
+  for (size_t i = 0; i < n; i++) {
+    fits += k[i] != FK_SAMPLE_WINDOW_NONE;
+    if (k[i] == FK_SAMPLE_WINDOW_NONE) k[i] = kmin;
+  }
+  qsort(k, n, sizeof *k, cmp_long);
+  info->half_window = k[n / 2];
+  info->half_window_min = k[0];
+  info->half_window_max = k[n - 1];
+  info->smoothed = fits > 0;
 }
 
 fk_status fk_frames_from_samples_into(const double *t, const fk_vec3 *p,
@@ -603,34 +592,32 @@ fk_status fk_frames_from_samples_into(const double *t, const fk_vec3 *p,
   if (!t || !p || !valid_track_request(o, n)) return FK_EINVAL;
   fk_status st = check_track(t, p, n, &info->bad_index);
   if (st != FK_OK) return st;
-  const long kmin = fk_sample_min_half_window(o->order);
-  sample_src src = {.t = t, .p = p, .order = o->order, .k = o->half_window};
-  if (o->half_window == FK_SAMPLE_WINDOW_AUTO) {
-    double *work = calloc(fk_sample_work_doubles((long)n), sizeof *work);
-    if (!work) return FK_ENOMEM;
-    src.k = fk_sample_choose_half_window(t, p, n, o->order, work);
-    free(work);
+  const size_t nblocks = (n + BLOCK - 1) / BLOCK;
+  fk_vec3 *sigma = malloc(nblocks * sizeof *sigma);
+  long *k_used = malloc(n * sizeof *k_used);
+  if (!sigma || !k_used) {
+    free(sigma);
+    free(k_used);
+    return FK_ENOMEM;
   }
-  info->half_window = src.k == FK_SAMPLE_WINDOW_NONE ? kmin : src.k;
-  info->smoothed = src.k != FK_SAMPLE_WINDOW_NONE;
+  fk_sample_pool_noise(t, p, n, o->order, sigma, &info->noise);
+  const sample_src src = {.t = t, .p = p, .order = o->order, .k = o->half_window,
+                          .block_sigma = sigma, .k_used = k_used};
   out->order = o->order;
   out->step_mode = FK_STEP_WINDOW;
-  out->grid_stride = (size_t)info->half_window;
   out->degenerate_count = out->unverified_count = 0;
   out->so3_residual_max = 0.0;
-  const size_t nblocks = (n + BLOCK - 1) / BLOCK;
-  double *sums = calloc(6 * nblocks, sizeof *sums);
-  if (!sums) return FK_ENOMEM;
-  const chunk proto = {.src = &src, .out = out, .probe_sums = sums};
+  const chunk proto = {.src = &src, .out = out};
   st = sweep_all(&proto, NULL);
-  info->noise = track_noise(sums, nblocks, n);
-  free(sums);
+  free(sigma);
+  if (st == FK_OK) {
+    out->step = out->half_span[n / 2];
+    windows_used(k_used, n, fk_sample_min_half_window(o->order), info);
+    out->grid_stride = (size_t)info->half_window;
+    integrate_arclength(out);
+  }
+  free(k_used);
   if (st != FK_OK) return st;
-  /* the middle sample's window half-span, as the step */
-  size_t lo, nn;
-  fk_sample_window(n, n / 2, info->half_window, &lo, &nn);
-  out->step = 0.5 * (t[lo + nn - 1] - t[lo]);
-  integrate_arclength(out);
   return out->degenerate_count == out->n ? FK_EDEGENERATE : FK_OK;
 }
 

@@ -5,16 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "frenetkit/frenet.h"
 #include "frenetkit/vec3.h"
+#include "sample_fit.h"
 
-/* K: as diff.c's NOISE_K (a bound of K measured standard deviations). */
-#define NOISE_K 6.0
-/* The noise pooled around a pilot: one block's worth, as in frames.c. */
-#define PILOT_POOL 64
-#define PILOTS 33
-/* AUTO's candidates grow by this factor (at least by one sample). */
-#define CANDIDATE_GROWTH 1.4
 /* A recurrence coefficient below this (relative to the nodes' spread, 1)
  * means the nodes no longer carry the degree: two of them coincide to
  * rounding. */
@@ -51,8 +44,9 @@ long fk_sample_stride(long k) {
  * all FK_SAMPLE_MAX_DEGREE + 3 polynomials (Arnoldi). The bookkeeping:
  * [0] the cached window's node count (0: nothing cached), [1] its kind
  * (2 g + none), [2..5] ||w_g|| + 2 ||w_g - w_q|| (2-norms) and [6..9] the
- * same in 1-norms, per m, in units of the window's half-span. */
-#define META 10
+ * same in 1-norms, per m, in units of the window's half-span; [10..13]
+ * ||w_g|| alone (2-norm) and [14..17] its 1-norm. */
+#define META 18
 size_t fk_sample_work_doubles(long k) {
   return (size_t)META + (size_t)((10 + FK_SAMPLE_MAX_DEGREE + 3) * work_nodes(k));
 }
@@ -354,6 +348,11 @@ static int window_weights(const double *v, int N, int g, int none, double *wg, d
 
 int fk_sample_jet_at(const double *t, const fk_vec3 *p, size_t n, size_t i, int order,
                      long k, double *work, fk_sample_jet *out) {
+  return fk_sample_fit_at(t, p, n, i, order, k, work, 1, out);
+}
+
+int fk_sample_fit_at(const double *t, const fk_vec3 *p, size_t n, size_t i, int order,
+                     long k, double *work, int reference, fk_sample_jet *out) {
   const int g = degree_of(order);
   const long kmin = fk_sample_min_half_window(order);
   const int none = k == FK_SAMPLE_WINDOW_NONE;
@@ -370,11 +369,11 @@ int fk_sample_jet_at(const double *t, const fk_vec3 *p, size_t n, size_t i, int 
   out->jet.t = t[i];
   out->jet.h = s;
   out->jet.d[0] = p[i];
-  out->jet.noise = fk_sample_probe(t, p, n, i, order);
+  if (reference) out->jet.noise = fk_sample_probe(t, p, n, i, order);
   /* Reuse: the weights depend only on the nodes v; if the cached window's
    * v* are within REUSE_TOL of these, its weights are used (see the
    * header: the mismatch dv is charged to the bar below). */
-  const double kind = 2.0 * g + none;
+  const double kind = 2.0 * g + none + (reference ? 0.0 : 100.0);
   double dv = INFINITY;
   if (meta[0] == (double)N && meta[1] == kind) {
     dv = 0.0;
@@ -385,7 +384,10 @@ int fk_sample_jet_at(const double *t, const fk_vec3 *p, size_t n, size_t i, int 
   }
   if (!(dv <= REUSE_TOL)) {
     meta[0] = 0.0;
-    if (window_weights(v, N, g, none, wg, wq, ld, qa, qb) != 0) return -1;
+    if (reference ? window_weights(v, N, g, none, wg, wq, ld, qa, qb)
+                  : fit_basis(v, N, g, qa, qb, wg, ld, NULL, 0))
+      return -1;
+    if (!reference) memcpy(wq, wg, 4 * (size_t)ld * sizeof *wq); /* no reference: D_q = D_g */
     for (int m = 0; m < 4; m++) {
       double n2g = 0, n2d = 0, n1g = 0, n1d = 0;
       for (int j = 0; j < N; j++) {
@@ -397,6 +399,8 @@ int fk_sample_jet_at(const double *t, const fk_vec3 *p, size_t n, size_t i, int 
       }
       meta[2 + m] = sqrt(n2g) + 2.0 * sqrt(n2d);
       meta[6 + m] = n1g + 2.0 * n1d;
+      meta[10 + m] = sqrt(n2g);
+      meta[14 + m] = n1g;
     }
     memcpy(vc, v, (size_t)N * sizeof *v);
     meta[0] = (double)N;
@@ -424,12 +428,15 @@ int fk_sample_jet_at(const double *t, const fk_vec3 *p, size_t n, size_t i, int 
       gx += a[j] * yx[j];
       gy += a[j] * yy[j];
       gz += a[j] * yz[j];
+    }
+    for (int j = 0; j < N && reference; j++) {
       qx += b[j] * yx[j];
       qy += b[j] * yy[j];
       qz += b[j] * yz[j];
     }
     Dg[m][0] = gx, Dg[m][1] = gy, Dg[m][2] = gz;
-    Dq[m][0] = qx, Dq[m][1] = qy, Dq[m][2] = qz;
+    if (reference) Dq[m][0] = qx, Dq[m][1] = qy, Dq[m][2] = qz;
+    else Dq[m][0] = gx, Dq[m][1] = gy, Dq[m][2] = gz;
   }
   /* A reused window: the weights are exact for the nodes t_i + s v*_j,
    * which are within s dv of the true ones, so each value p_j stands for
@@ -444,13 +451,15 @@ int fk_sample_jet_at(const double *t, const fk_vec3 *p, size_t n, size_t i, int 
   double sm = 1.0;
   for (int m = 0; m < 4; m++) {
     const fk_vec3 base = m == 0 ? pc : (fk_vec3){0, 0, 0};
-    const double l1 = meta[6 + m];
+    const double l1 = meta[6 + m], l1g = meta[14 + m];
     out->jet.d[m] = (fk_vec3){base.x + Dg[m][0] * sm, base.y + Dg[m][1] * sm,
                               base.z + Dg[m][2] * sm};
     out->jet.trunc[m] = (fk_vec3){(2 * fabs(Dg[m][0] - Dq[m][0]) + l1 * shift[0]) * sm,
                                   (2 * fabs(Dg[m][1] - Dq[m][1]) + l1 * shift[1]) * sm,
                                   (2 * fabs(Dg[m][2] - Dq[m][2]) + l1 * shift[2]) * sm};
+    out->reuse[m] = (fk_vec3){l1g * shift[0] * sm, l1g * shift[1] * sm, l1g * shift[2] * sm};
     out->gain[m] = meta[2 + m] * sm;
+    out->fit_gain[m] = meta[10 + m] * sm;
     sm *= inv_s;
   }
   /* The fit's own rounding: each product w_j (p_j - p_i) is exact to an
@@ -466,79 +475,6 @@ void fk_sample_bound(fk_sample_jet *sj, fk_vec3 sigma) {
   const fk_vec3 s = {fmax(sigma.x, sj->floor.x), fmax(sigma.y, sj->floor.y),
                      fmax(sigma.z, sj->floor.z)};
   for (int m = 0; m < 4; m++)
-    sj->jet.err[m] = fk_vec3_add(sj->jet.trunc[m], fk_vec3_scale(s, NOISE_K * sj->gain[m]));
-}
-
-/* Root mean square of the probes at samples [a, b), scaled against
- * overflow as diff.c's. */
-static fk_vec3 pooled_probe(const double *t, const fk_vec3 *p, size_t n, size_t a, size_t b,
-                            int order) {
-  fk_jet jets[PILOT_POOL];
-  size_t m = 0;
-  for (size_t i = a; i < b && m < PILOT_POOL; i++) jets[m++].noise = fk_sample_probe(t, p, n, i, order);
-  return fk_diff_pool_noise(jets, m);
-}
-
-/* L = |alpha'| / max(|alpha''|, sqrt(|alpha'| |alpha'''|)), unclamped
- * (a track has its own units); 0 where alpha' = 0, +inf on a line. */
-static double turn_length(const fk_jet *j) {
-  const double v1 = fk_vec3_norm(j->d[1]), v2 = fk_vec3_norm(j->d[2]);
-  const double v3 = sqrt(v1 * fk_vec3_norm(j->d[3]));
-  const double den = v2 > v3 ? v2 : v3;
-  return den > 0 ? v1 / den : (v1 > 0 ? INFINITY : 0.0);
-}
-
-static int cmp_double(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-long fk_sample_choose_half_window(const double *t, const fk_vec3 *p, size_t n, int order,
-                                  double *work) {
-  const long kmin = fk_sample_min_half_window(order);
-  const long cap = n < 4 ? 0 : (long)(n / 4 - 1) / 2;
-  if (cap <= kmin) return kmin;
-  size_t pil[PILOTS];
-  fk_vec3 sigma[PILOTS];
-  for (int q = 0; q < PILOTS; q++) {
-    pil[q] = (size_t)(((double)q + 0.5) / PILOTS * (double)(n - 1));
-    size_t a = pil[q] >= PILOT_POOL / 2 ? pil[q] - PILOT_POOL / 2 : 0;
-    size_t b = a + PILOT_POOL < n ? a + PILOT_POOL : n;
-    sigma[q] = pooled_probe(t, p, n, a, b, order);
-  }
-  long best = kmin;
-  double best_bar = INFINITY;
-  int best_flat = PILOTS + 1;
-  const double span_cap = order <= 4 ? FK_SAMPLE_SPAN_CAP_LOW : FK_SAMPLE_SPAN_CAP;
-  for (long k = kmin; k <= cap;) {
-    double bar[PILOTS], ratio[PILOTS];
-    for (int q = 0; q < PILOTS; q++) {
-      fk_sample_jet sj;
-      fk_frenet fr;
-      bar[q] = ratio[q] = INFINITY;
-      if (fk_sample_jet_at(t, p, n, pil[q], order, k, work, &sj) != 0) continue;
-      fk_sample_bound(&sj, sigma[q]);
-      if (fk_frenet_from_jet(&sj.jet, &fr) == 0) bar[q] = fr.curvature_error + fr.torsion_error;
-      const double L = turn_length(&sj.jet);
-      ratio[q] = L > 0 ? sj.jet.h / L : INFINITY;
-    }
-    /* pilots without a frame (kappa = 0 within its bar): fewer wins first */
-    int flat = 0;
-    for (int q = 0; q < PILOTS; q++) flat += !(bar[q] < INFINITY);
-    qsort(bar, PILOTS, sizeof bar[0], cmp_double);
-    qsort(ratio, PILOTS, sizeof ratio[0], cmp_double);
-    /* Outside the asymptotic range the bar is no longer a bound: such a
-     * candidate is skipped. Not a reason to stop: on noisy data a narrow
-     * window's third derivative is noise, which makes L look small, and
-     * the wider windows measure it properly (the ratio then falls). */
-    const int admissible = k == kmin || ratio[PILOTS / 2] <= span_cap;
-    if (admissible && (flat < best_flat || (flat == best_flat && bar[PILOTS / 2] < best_bar))) {
-      best_bar = bar[PILOTS / 2];
-      best_flat = flat;
-      best = k;
-    }
-    long next = (long)ceil((double)k * CANDIDATE_GROWTH);
-    k = next > k ? next : k + 1;
-  }
-  return best;
+    sj->jet.err[m] =
+        fk_vec3_add(sj->jet.trunc[m], fk_vec3_scale(s, FK_SAMPLE_NOISE_K * sj->gain[m]));
 }

@@ -52,7 +52,8 @@ static const array_slot curve_arrays[] = {
     SLOT("arclength", 1, arclength), SLOT("speed_rate", 1, speed_rate),
     SLOT("tangent_error", 1, tangent_error), SLOT("frame_error", 1, frame_error),
     SLOT("quaternion", 4, quaternion),
-    SLOT("rotation_vector", 3, rotation_vector), SLOT("darboux", 3, darboux)};
+    SLOT("rotation_vector", 3, rotation_vector), SLOT("darboux", 3, darboux),
+    SLOT("half_span", 1, half_span)};
 #define NSLOTS (sizeof curve_arrays / sizeof curve_arrays[0])
 
 static void **slot_of(fk_frames *f, const array_slot *s) {
