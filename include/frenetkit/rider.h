@@ -255,6 +255,8 @@ typedef struct fk_rider_summary {
   double stall_arclength; /* s* (m from sample 0); 0 if not stalled */
   double stall_time;      /* t* (s); 0 if not stalled */
   size_t bad_sample;      /* on failure, the offending sample; else n */
+  size_t borrowed_tangents; /* samples without a tangent (stops) that took
+                               the nearest one's (see fk_rider_compute) */
 } fk_rider_summary;
 
 /* The rider's speed, time, frame and g-forces along the track f (see the
@@ -262,8 +264,12 @@ typedef struct fk_rider_summary {
  *
  * Domain: f from fk_frames_compute or fk_frames_compute_into (also when it
  * returned FK_EDEGENERATE, e.g. a straight track: its frames are filled
- * in; its bars may be +inf or NaN), n >= 2, every sample with a tangent (T != 0; a timed track that
- * stops, alpha' = 0, has no direction there). rmf_normal: n vectors, needed
+ * in; its bars may be +inf or NaN), n >= 2. A sample without a tangent
+ * (T = 0: a timed track that stops, alpha' = 0, has no direction there)
+ * takes the nearest sample's, the earlier on a tie (a vehicle at rest
+ * keeps the heading it stopped with), with tangent_error 2, so its bars
+ * say the direction is unknown; sum->borrowed_tangents counts them; at
+ * least one sample needs a tangent. rmf_normal: n vectors, needed
  * when o->up is NULL (else may be NULL), not parallel to T_i; o->up[i] not
  * parallel to T_i. Heartline: n >= fk_sample_min_points (sample_diff.h).
  *
@@ -275,7 +281,7 @@ typedef struct fk_rider_summary {
  * lift_end > n, lift_end >= 2 with v0 = 0, timed with friction, drag or
  * lift_end nonzero, rmf_normal NULL with o->up NULL, bank wanted without
  * rmf_normal, an up or rmf vector parallel to T, too few samples for the
- * heartline), FK_EDEGENERATE (a sample without a tangent), FK_ENOMEM,
+ * heartline), FK_EDEGENERATE (no sample has a tangent), FK_ENOMEM,
  * FK_ENONFINITE (a non-finite input value other than a bar);
  * sum->bad_sample names the sample behind an FK_EDEGENERATE, an up vector
  * parallel to T or a non-finite value. On failure the output arrays'

@@ -120,9 +120,9 @@ int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec
   if (st != FK_OK) {
     size_t i = r->sum.bad_sample;
     const double t = i < a->frames.n ? a->frames.t[i] : 0.0;
-    if (st == FK_EDEGENERATE) /* rider.h: every sample needs a unit tangent */
-      fk_cli_error("rider physics: sample %zu (t = %.17g) has no tangent (its speed is zero "
-                   "within its error bar); the rider's forces need one at every sample", i, t);
+    if (st == FK_EDEGENERATE) /* rider.h: at least one sample needs a tangent */
+      fk_cli_error("rider physics: no sample has a tangent (the speed is zero within its error "
+                   "bar everywhere), so the rider has no direction");
     else
       fk_cli_error("rider physics: %s at sample %zu (t = %.17g)", fk_status_str(st), i, t);
     return -1;

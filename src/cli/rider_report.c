@@ -116,6 +116,7 @@ void fk_rider_report_json(FILE *o, const void *ctx) {
     }
   fputs(",\n    \"g_error_max\": ", o); fk_json_num(o, s->max_g_error);
   fprintf(o, ", \"unverified_samples\": %zu", s->unverified);
+  fprintf(o, ", \"borrowed_tangents\": %zu", s->borrowed_tangents);
   fputs(", \"duration\": ", o); fk_json_num(o, s->duration);
   fputs(",\n    ", o);
   json_count(o, "weightless", s->weightless, f);
@@ -254,6 +255,9 @@ void fk_rider_report_summary(FILE *o, const void *ctx) {
   if (s->unverified)
     fprintf(o, "  unverified      %zu samples without a finite bar: never an extreme, "
                "possible in every verdict\n", s->unverified);
+  if (s->borrowed_tangents)
+    fprintf(o, "  no tangent      %zu samples (stopped: the speed is zero within its bar) take the "
+               "nearest sample's heading\n", s->borrowed_tangents);
   if (s->stalled)
     fprintf(o, "  stall           the train stops at s = %.3f m, t = %.3f s\n", s->stall_arclength,
             s->stall_time);

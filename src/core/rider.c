@@ -355,6 +355,35 @@ static int opts_valid(const fk_frames *f, const fk_vec3 *rmf,
   return 1;
 }
 
+/* A sample without a tangent (a stop: alpha' = 0 within its bar) borrows
+ * the nearest tangent along the track, the earlier on a tie (a vehicle at
+ * rest keeps the heading it stopped with), with tangent_error 2 (the
+ * largest distance of two unit vectors: the data do not say). Returns
+ * the number borrowed, or (size_t)-1 if no sample has a tangent; T and
+ * Te: copies of f's, filled in. */
+static size_t borrow_tangents(const fk_frames *f, fk_vec3 *T, double *Te) {
+  const size_t n = f->n;
+  size_t borrowed = 0, last = n;
+  for (size_t i = 0; i < n; i++) {
+    T[i] = f->T[i];
+    Te[i] = f->tangent_error[i];
+  }
+  for (size_t i = 0; i < n; i++) {
+    if (fk_vec3_norm(f->T[i]) > 0.5) {
+      last = i;
+      continue;
+    }
+    size_t next = i + 1;
+    while (next < n && !(fk_vec3_norm(f->T[next]) > 0.5)) next++;
+    if (last == n && next == n) return (size_t)-1;
+    const size_t from = next == n || (last < n && i - last <= next - i) ? last : next;
+    T[i] = f->T[from];
+    Te[i] = 2.0;
+    borrowed++;
+  }
+  return borrowed;
+}
+
 /* Every sample has a finite point, a unit tangent and finite curvature. */
 static fk_status frames_usable(const fk_frames *f, const fk_vec3 *rmf,
                                const fk_rider_opts *o, size_t *bad) {
@@ -377,14 +406,37 @@ static fk_status frames_usable(const fk_frames *f, const fk_vec3 *rmf,
   return FK_OK;
 }
 
+static fk_status rider_compute(const fk_frames *f, const fk_vec3 *rmf_normal,
+                               const fk_rider_opts *o, fk_rider *out, fk_rider_summary *s);
+
 fk_status fk_rider_compute(const fk_frames *f, const fk_vec3 *rmf_normal,
                            const fk_rider_opts *o, fk_rider *out,
                            fk_rider_summary *sum) {
   fk_rider_summary s0 = {0}, *s = sum ? sum : &s0;
   *s = s0;
   if (!f || !o || !out) return FK_EINVAL;
+  s->stall_sample = s->bad_sample = f->n;
+  if (f->n < 2 || !f->T || !f->tangent_error) return FK_EINVAL;
+  fk_frames g = *f;
+  fk_vec3 *T = malloc(f->n * sizeof *T);
+  double *Te = malloc(f->n * sizeof *Te);
+  fk_status st = FK_ENOMEM;
+  if (T && Te) {
+    const size_t borrowed = borrow_tangents(f, T, Te);
+    g.T = T;
+    g.tangent_error = Te;
+    st = borrowed == (size_t)-1 ? FK_EDEGENERATE : rider_compute(&g, rmf_normal, o, out, s);
+    s->borrowed_tangents = borrowed == (size_t)-1 ? 0 : borrowed;
+    if (st == FK_EDEGENERATE) s->bad_sample = 0;
+  }
+  free(T);
+  free(Te);
+  return st;
+}
+
+static fk_status rider_compute(const fk_frames *f, const fk_vec3 *rmf_normal,
+                               const fk_rider_opts *o, fk_rider *out, fk_rider_summary *s) {
   const size_t n = f->n;
-  s->stall_sample = s->bad_sample = n;
   if (n < 2 || !f->t || !f->point || !f->T || !f->N || !f->curvature ||
       !f->curvature_error || !f->tangent_error || !f->frame_error || !f->speed ||
       !f->speed_rate || !f->arclength || !f->degenerate ||

@@ -855,12 +855,27 @@ static void test_errors(void) {
   b = o; b.lift_end = 5; b.v0 = 0; CHECK(fk_rider_compute(&f, rmf, &b, &out, NULL) == FK_EINVAL);
   b = o; b.timed = 1; b.friction = 0.01; CHECK(fk_rider_compute(&f, rmf, &b, &out, NULL) == FK_EINVAL);
   b = o; b.timed = 1; b.lift_end = 3;    CHECK(fk_rider_compute(&f, rmf, &b, &out, NULL) == FK_EINVAL);
-  /* a sample without a tangent is named */
+  /* a sample without a tangent (a stop) takes the nearest one's, the
+   * earlier on a tie; with none at all there is nothing to take */
   fk_vec3 keep = f.T[40];
   f.T[40] = fk_vec3_make(0, 0, 0);
   fk_rider_summary s;
+  CHECK(fk_rider_compute(&f, rmf, &o, &out, &s) == FK_OK);
+  CHECK(s.borrowed_tangents == 1);
+  double *gl = calloc(3 * n, sizeof *gl);
+  fk_rider with_g = out;
+  with_g.g_vertical = gl;
+  with_g.g_longitudinal = gl + n;
+  with_g.g_longitudinal_error = gl + 2 * n;
+  CHECK(fk_rider_compute(&f, rmf, &o, &with_g, &s) == FK_OK);
+  CHECK(isfinite(gl[n + 40]) && isfinite(gl[40]));
+  CHECK(isfinite(gl[2 * n + 40]));
+  free(gl);
+  fk_vec3 *none = calloc(n, sizeof *none), *kept = f.T;
+  f.T = none; /* no sample has one */
   CHECK(fk_rider_compute(&f, rmf, &o, &out, &s) == FK_EDEGENERATE);
-  CHECK(s.bad_sample == 40);
+  f.T = kept;
+  free(none);
   f.T[40] = keep;
   f.point[41].z = NAN;
   CHECK(fk_rider_compute(&f, rmf, &o, &out, &s) == FK_ENONFINITE);
