@@ -91,7 +91,7 @@ int main(int argc, char **argv)
     fk_vtk_compression comp = FK_VTK_ZLIB;
     const double w = sqrt(HA * HA + HC * HC);
     fk_vtk_poly *line, *tube;
-    double *x, *t, *T, *N, *B, *kap, *tau, *kerr, *terr, *speed, *arc, *sr, *te, *fe, *q, *rv, *dv, *rn, *rb, *tw;
+    double *x, *t, *T, *N, *B, *kap, *tau, *kerr, *terr, *speed, *arc, *sr, *te, *fe, *q, *rv, *dv, *rn, *rb, *tw, *hs;
     unsigned char *deg, *unv, *infl;
     double *tx, *tn, *tt, *tk, *tq, *tke, *tte, *tsp, *tarc;
     int64_t *off, *con;
@@ -135,13 +135,14 @@ int main(int argc, char **argv)
     q = fk_vtk_poly_array_f64(line, "quaternion", 4);
     rv = fk_vtk_poly_array_f64(line, "rotation_vector", 3);
     dv = fk_vtk_poly_array_f64(line, "darboux", 3);
+    hs = fk_vtk_poly_array_f64(line, "half_span", 1);
     rn = fk_vtk_poly_array_f64(line, "rmf_normal", 3);
     rb = fk_vtk_poly_array_f64(line, "rmf_binormal", 3);
     tw = fk_vtk_poly_array_f64(line, "twist", 1);
     infl = fk_vtk_poly_array_u8(line, "inflection", 1);
     deg = fk_vtk_poly_array_u8(line, "degenerate", 1);
     unv = fk_vtk_poly_array_u8(line, "unverified", 1);
-    if (!(t && T && N && B && kap && tau && kerr && terr && speed && arc && sr && te && fe && q && rv && dv && rn &&
+    if (!(t && T && N && B && kap && tau && kerr && terr && speed && arc && sr && te && fe && q && rv && dv && hs && rn &&
           rb && tw && infl && deg && unv))
         return fail(line, "arrays");
     for (i = 0; i < NSAMP; i++) {
@@ -173,6 +174,7 @@ int main(int argc, char **argv)
         }
         infl[i] = 0;
         speed[i] = w;
+        hs[i] = 0; /* closed forms: no step */
         arc[i] = w * ti;
         sr[i] = te[i] = fe[i] = 0;
         deg[i] = 0;
