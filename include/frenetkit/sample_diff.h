@@ -91,8 +91,12 @@
  * FK_SAMPLE_MAX_WIDE candidates, H_q = rho_q H (fk_sample_bound_wide):
  * in the asymptotic range the bias grows as T(rho H) ~ rho^p T(H), so
  * |T(H)| <= |T(rho H) - T(H)| / (rho^p - 1), and |T(rho H) - T(H)| <=
- * |D_H - D_rhoH| + K s (||w_H|| + ||w_rhoH||) (the degree g + 2 reference
- * is not needed, and its noise, 2 ||w_g - w_q|| ~ 5 ||w_g||, is not paid).
+ * |D_H - D_rhoH| + K s sqrt(||w_H||^2 - ||w_rhoH||^2) (nested windows of
+ * one degree: by Gauss-Markov the difference of the two fits is
+ * uncorrelated with the wider, the best linear unbiased one; strided
+ * windows, which are not nested, pay K s (||w_H|| + ||w_rhoH||)). The
+ * degree g + 2 reference is not needed, and its noise, 2 ||w_g - w_q|| ~
+ * 5 ||w_g||, is not paid.
  * p is the theory's g + 1 - m unless the data show less: the growth of
  * consecutive differences along the chain (lower bound over upper) gives
  * an exponent, clamped below by the C2 floor (a track of clothoids: the
@@ -109,7 +113,12 @@
  * FK_SAMPLE_SPAN_CAP L (orders 6, 8) or FK_SAMPLE_SPAN_CAP_LOW L (orders
  * 2, 4), L = |alpha'| / max(|alpha''|, sqrt(|alpha'| |alpha'''|)) from the
  * widest jet's derivatives less their noise (what the noise cannot
- * explain), is not bounded (outside the asymptotic range). The candidate
+ * explain), is not bounded (outside the asymptotic range); L is the shortest that
+ * any of the window and its FK_SAMPLE_MAX_WIDE wider ones shows, so a
+ * window that would reach a turn the wider ones see is not bounded from
+ * them either (a straight beside a turn: the wider windows all hold the
+ * turn, are biased alike and their differences stay small, so the bias
+ * bound alone would be a tight wrong bar). The candidate
  * with the smallest fk_sample_score wins: the relative bar of the
  * curvature plus that of the torsion (capped at 1), a finite rank for
  * samples without a frame, so noisy stretches widen the window until the
@@ -192,6 +201,9 @@ typedef struct fk_sample_jet {
   fk_vec3 reuse[4];   /* the part of trunc a reused window's node mismatch
                          adds (0 when the weights were made afresh) */
   fk_vec3 floor;      /* the least sigma charged: the fit's own rounding */
+  long stride;        /* the window's stride r (fk_sample_stride): 1 takes
+                         every sample, so a wider such window holds every
+                         node of a narrower one */
 } fk_sample_jet;
 
 /* The fewest samples a track needs for order o: the minimal window, g + 3

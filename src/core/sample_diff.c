@@ -368,6 +368,7 @@ int fk_sample_fit_at(const double *t, const fk_vec3 *p, size_t n, size_t i, int 
   memset(out, 0, sizeof *out);
   out->jet.t = t[i];
   out->jet.h = s;
+  out->stride = (long)r;
   out->jet.d[0] = p[i];
   if (reference) out->jet.noise = fk_sample_probe(t, p, n, i, order);
   /* Reuse: the weights depend only on the nodes v; if the cached window's

@@ -51,6 +51,31 @@ static void components(fk_vec3 v, double out[3]) {
   out[2] = v.z;
 }
 
+/* The noise part of |D_H - D_rhoH|, component c of derivative m. Two
+ * least-squares fits of one degree on nested windows (every node of the
+ * narrow one in the wide one: stride 1) with white noise: the wide fit is
+ * the best linear unbiased estimate on its nodes, the narrow one another
+ * linear unbiased estimate on some of them, so (Gauss-Markov) their
+ * difference is uncorrelated with the wide fit and its variance is
+ * sigma^2 (||w_H||^2 - ||w_rhoH||^2). Otherwise (strided windows) the
+ * bound ||w_H|| + ||w_rhoH||. K deviations either way, plus both reuse
+ * mismatches. */
+static double diff_noise(const fk_sample_jet *narrow, const fk_sample_jet *wide, fk_vec3 sigma,
+                         int m, int c) {
+  double s[3], fn[3], fw[3], rn[3], rw[3];
+  components(sigma, s);
+  components(narrow->floor, fn);
+  components(wide->floor, fw);
+  components(narrow->reuse[m], rn);
+  components(wide->reuse[m], rw);
+  const double gn = narrow->fit_gain[m], gw = wide->fit_gain[m];
+  const double sn = fmax(s[c], fn[c]), sw = fmax(s[c], fw[c]);
+  const double noise = narrow->stride == 1 && wide->stride == 1
+                           ? sqrt(fmax(sn * sn * gn * gn - sw * sw * gw * gw, 0.0))
+                           : sn * gn + sw * gw;
+  return FK_SAMPLE_NOISE_K * noise + rn[c] + rw[c];
+}
+
 void fk_sample_bound_wide(fk_sample_jet *sj, const fk_sample_jet *wide, int nwide,
                           fk_vec3 sigma, int order) {
   const int g = order + 2;
@@ -87,7 +112,7 @@ void fk_sample_bound_wide(fk_sample_jet *sj, const fk_sample_jet *wide, int nwid
        * width cannot hide the bias from all) */
       double bias = 0.0;
       for (int q = 1; q <= nwide; q++) {
-        const double diff = fabs(d[0][c] - d[q][c]) + nz[0][c] + nz[q][c];
+        const double diff = fabs(d[0][c] - d[q][c]) + diff_noise(sj, w[q], sigma, m, c);
         bias = fmax(bias, diff / (pow(w[q]->jet.h / sj->jet.h, p) - 1.0));
       }
       e[c] = bias + nz[0][c];
@@ -129,6 +154,17 @@ static double known_turn_length(const fk_sample_jet *sj, fk_vec3 sigma) {
   const double a3 = fmax(fk_vec3_norm(sj->jet.d[3]) - k * sj->fit_gain[3], 0);
   const double den = fmax(a2, sqrt(v1 * a3));
   return den > 0 ? v1 / den : INFINITY;
+}
+
+/* The shortest turn length any of the windows jet[0..nj) knows of: a wide
+ * window that holds a whole turn with the straights around it knows the
+ * turn (its curvature, averaged, is still beyond its noise) where the
+ * narrower ones see only the straight, and the window must stay within
+ * the cap of that length. */
+static double shortest_turn_length(const fk_sample_jet *jet, int nj, fk_vec3 sigma) {
+  double L = INFINITY;
+  for (int j = 0; j < nj; j++) L = fmin(L, known_turn_length(&jet[j], sigma));
+  return L;
 }
 
 double fk_sample_score(const fk_sample_jet *sj) {
@@ -231,9 +267,10 @@ int fk_sample_best_jet(fk_sample_search *s, const double *t, const fk_vec3 *p, s
     fk_sample_bound_wide(&jet[c], &jet[c + 1], 1, sigma, s->order);
     if (!(fk_sample_score(&jet[c]) < best)) continue;
     if (!make_jets(s, t, p, n, i, c + 2, c + FK_SAMPLE_MAX_WIDE, jet, state)) continue;
-    /* the bias bound needs the window inside the asymptotic range (L
-     * from the widest jet, whose derivatives the noise blurs least) */
-    if (jet[c].jet.h > span_cap * known_turn_length(&jet[c + FK_SAMPLE_MAX_WIDE], sigma))
+    /* the bias bound needs the window inside the asymptotic range: within
+     * the cap of the shortest turn length any of the chain's windows
+     * knows (shortest_turn_length) */
+    if (jet[c].jet.h > span_cap * shortest_turn_length(&jet[c], FK_SAMPLE_MAX_WIDE + 1, sigma))
       continue;
     fk_sample_bound_wide(&jet[c], &jet[c + 1], FK_SAMPLE_MAX_WIDE, sigma, s->order);
     for (int j = 0; j < c; j++)
