@@ -150,7 +150,11 @@ fk_status fk_frames_compute_into(fk_alpha_fn alpha, const void *ctx, double t0,
  * strictly increasing (time, or the cumulative chord length of the points;
  * any units, non-uniform spacing), each sample's jet from the window fit of
  * sample_diff.h (order o->order, window o->half_window: AUTO, NONE or a
- * given k), then exactly as fk_frames_compute: frame, curvature, torsion
+ * given k; with o->order FK_SAMPLE_ORDER_AUTO each sample takes the order
+ * of 2, 4, 6, 8 whose window gives the smallest fk_sample_score, each
+ * order's noise pooled by its own probe; out->order is then the order
+ * most samples took, info->order_count how many took each, and the cost
+ * is the sum of the orders'), then exactly as fk_frames_compute: frame, curvature, torsion
  * and their bars (frenet.h), speed, speed_rate and arclength (the same
  * quadrature, on the given t), the sign-continuous quaternion lift,
  * rotation vector, Darboux vector, degenerate flags; so every consumer of

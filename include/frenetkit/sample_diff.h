@@ -105,7 +105,11 @@
  * that changes sign between the widths) and gets the floor; a growth the
  * noise hides keeps the theory's p (the bias is then within the noise).
  * The largest bound over the wider windows is taken (a coincidence at one
- * width cannot hide the bias from all). Then the bar must agree with every
+ * width cannot hide the bias from all), and at least what the fit two
+ * degrees higher on the same window proves, 2 |D_g - D_q| less its noise
+ * K s 2 ||w_g - w_q|| (0 on noisy data; on clean data with randomly spaced
+ * stamps a window lopsided about its sample keeps one error over several
+ * widths, which the wider windows cannot see). Then the bar must agree with every
  * narrower candidate already bounded, NONE always among them: where |D -
  * D_j| > err + err_j the truth is provably outside, and err becomes |D -
  * D_j| + err_j (this catches a fit across a join, whose error kernel is
@@ -173,8 +177,13 @@
 /* The most wider windows fk_sample_bound_wide compares a window with. */
 #define FK_SAMPLE_MAX_WIDE 3
 
+/* fk_sample_opts.order: every order (2, 4, 6, 8) that the track and the
+ * window allow, each sample taking the one whose fk_sample_score is
+ * smallest (fk_frames_from_samples). */
+#define FK_SAMPLE_ORDER_AUTO 0
+
 typedef struct fk_sample_opts {
-  int order;        /* 2, 4, 6 or 8 */
+  int order;        /* 2, 4, 6 or 8, or FK_SAMPLE_ORDER_AUTO */
   long half_window; /* FK_SAMPLE_WINDOW_AUTO, FK_SAMPLE_WINDOW_NONE, or k >= 1
                        samples each side (given by the user) */
 } fk_sample_opts;
@@ -185,7 +194,11 @@ typedef struct fk_sample_info {
   long half_window_min, half_window_max; /* the range of the samples' windows */
   int smoothed;      /* 1 if some sample's fit is a least-squares one (more
                         nodes than the degree needs) */
-  fk_vec3 noise;     /* the measured noise level of the positions (rms, per component) */
+  fk_vec3 noise;     /* the measured noise level of the positions (rms, per
+                        component; with FK_SAMPLE_ORDER_AUTO by the lowest
+                        order's probe, the one the data's smoothness
+                        affects least) */
+  size_t order_count[5]; /* samples that used order 2 j at [j], j = 1..4 */
   size_t bad_index;  /* on FK_EINVAL / FK_ENONFINITE: the sample at fault
                         (non-finite, or t not increasing); n if the fault is
                         the options or the count */
@@ -209,7 +222,9 @@ typedef struct fk_sample_jet {
 /* The fewest samples a track needs for order o: the minimal window, g + 3
  * nodes, plus 15, so that the noise is pooled over at least 16 distinct
  * probes (as fk_diff_at pools 16 stencils), and a given half window's
- * 2k + 1 if larger. 0 for an invalid o (bad order or half_window). */
+ * 2k + 1 if larger. FK_SAMPLE_ORDER_AUTO: the least over the orders it
+ * may use (order 2's, or the lowest order whose k_min a given half
+ * window reaches). 0 for an invalid o (bad order or half_window). */
 size_t fk_sample_min_points(const fk_sample_opts *o);
 
 /* k_min = (order + 4) / 2: the fewest samples each side for the fit of

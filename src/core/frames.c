@@ -131,10 +131,11 @@ static fk_status choose_step(const fk_diff *d, fk_alpha_fn alpha, const void *ct
 typedef struct sample_src {
   const double *t;
   const fk_vec3 *p;
-  int order;
+  int norders, orders[4]; /* the orders tried (one unless FK_SAMPLE_ORDER_AUTO) */
   long k; /* half window, FK_SAMPLE_WINDOW_NONE or FK_SAMPLE_WINDOW_AUTO */
-  const fk_vec3 *block_sigma; /* fk_sample_pool_noise's, per 64 samples */
-  long *k_used;               /* each sample's half window (AUTO's choice) */
+  const fk_vec3 *block_sigma[4]; /* fk_sample_pool_noise's, per 64 samples, per order */
+  long *k_used;                  /* each sample's half window (AUTO's choice) */
+  signed char *order_used;       /* each sample's order */
 } sample_src;
 
 /* One contiguous chunk [i0, i1) of the samples, swept by one thread. Its
@@ -384,45 +385,75 @@ static fk_status sweep_direct(chunk *c) {
   return block_flush(&b);
 }
 
+/* With several orders, every ORDER_GROUP-th sample tries them all and the
+ * samples up to the next such one keep the winner: the best order changes
+ * slowly along a track (with the data's smoothness and noise), and the
+ * cost stays near one order's. A divisor of 64, so the choice does not
+ * depend on the threads (chunks start at multiples of 64). */
+#define ORDER_GROUP 16
+
 /* A track: each sample's jet from its window (sample_diff.h), bounded
  * with the noise pooled over its 64-sample block; AUTO searches each
- * sample's window (fk_sample_best_jet). A window whose nodes cannot carry
- * the fit leaves a zero jet, which frenet.h flags degenerate. Each
+ * sample's window (fk_sample_best_jet), and with several orders the one
+ * with the smallest fk_sample_score wins (ORDER_GROUP). A window whose nodes cannot
+ * carry the fit leaves a zero jet, which frenet.h flags degenerate. Each
  * thread's weight caches start empty (zeroed). */
 static fk_status sweep_samples(chunk *c) {
   const sample_src *s = c->src;
   const size_t n = c->out->n;
   const int search = s->k == FK_SAMPLE_WINDOW_AUTO;
-  fk_sample_search *ss = search ? fk_sample_search_new(n, s->order) : NULL;
-  double *work = search ? NULL : calloc(fk_sample_work_doubles(s->k), sizeof *work);
-  if (!ss && !work) return FK_ENOMEM;
+  fk_sample_search *ss[4] = {NULL};
+  double *work[4] = {NULL};
+  fk_status st = FK_OK;
+  for (int q = 0; q < s->norders && st == FK_OK; q++) {
+    if (search) st = (ss[q] = fk_sample_search_new(n, s->orders[q])) ? FK_OK : FK_ENOMEM;
+    else st = (work[q] = calloc(fk_sample_work_doubles(s->k), sizeof(double))) ? FK_OK : FK_ENOMEM;
+  }
   fk_quat last_q = {0, 0, 0, 0};
-  int have_last = 0;
-  for (long i = c->i0; i < c->i1; i++) {
-    const fk_vec3 sigma = s->block_sigma[i / BLOCK];
-    fk_sample_jet sj;
+  int have_last = 0, cur = 0; /* the order (index) the last full choice took */
+  for (long i = c->i0; i < c->i1 && st == FK_OK; i++) {
+    fk_sample_jet sj, cand;
     long k = s->k;
-    int rc;
-    if (search) {
-      rc = fk_sample_best_jet(ss, s->t, s->p, n, (size_t)i, sigma, &sj, &k);
-    } else {
-      rc = fk_sample_jet_at(s->t, s->p, n, (size_t)i, s->order, s->k, work, &sj);
-      if (rc == 0) fk_sample_bound(&sj, sigma);
+    int order = s->orders[cur], found = 0;
+    double best = INFINITY;
+    const int all = i % ORDER_GROUP == 0;
+    for (int q = all ? 0 : cur; q < (all ? s->norders : cur + 1); q++) {
+      const fk_vec3 sigma = s->block_sigma[q][i / BLOCK];
+      long kq = s->k;
+      int rc;
+      if (search) {
+        rc = fk_sample_best_jet(ss[q], s->t, s->p, n, (size_t)i, sigma, &cand, &kq);
+      } else {
+        rc = fk_sample_jet_at(s->t, s->p, n, (size_t)i, s->orders[q], s->k, work[q], &cand);
+        if (rc == 0) fk_sample_bound(&cand, sigma);
+      }
+      const double score = rc == 0 ? fk_sample_score(&cand) : INFINITY;
+      if (rc == 0 && (!found || score < best)) {
+        sj = cand;
+        best = score;
+        k = kq;
+        order = s->orders[q];
+        found = 1;
+        if (all) cur = q;
+      }
     }
-    if (rc != 0) {
+    if (!found) {
       memset(&sj, 0, sizeof sj);
       sj.jet.t = s->t[i];
       sj.jet.d[0] = s->p[i];
     }
     sj.jet.verified = 1; /* a track's bars are sample_diff.h's */
     s->k_used[i] = k;
+    s->order_used[i] = (signed char)order;
     store(c, i, &sj.jet, &last_q, &have_last);
     if (c->reports && c->out->progress && (i - c->i0) % BLOCK == BLOCK - 1)
       c->out->progress((double)(i + 1 - c->i0) / (double)(c->i1 - c->i0), c->out->progress_ctx);
   }
-  fk_sample_search_free(ss);
-  free(work);
-  return FK_OK;
+  for (int q = 0; q < 4; q++) {
+    fk_sample_search_free(ss[q]);
+    free(work[q]);
+  }
+  return st;
 }
 
 static int sweep(void *arg) {
@@ -566,19 +597,40 @@ static int cmp_long(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
-/* The windows used, for fk_sample_info: their median and range, NONE
- * counted as the minimal window it interpolates on. Sorts k. */
-static void windows_used(long *k, size_t n, long kmin, fk_sample_info *info) {
+/* The windows and orders used, for fk_sample_info: the windows' median
+ * and range, NONE counted as the minimal window it interpolates on, and
+ * how many samples took each order. Sorts k. Returns the order most
+ * samples took (the lowest of equals). */
+static int windows_used(long *k, const signed char *order, size_t n, fk_sample_info *info) {
   size_t fits = 0;
   for (size_t i = 0; i < n; i++) {
     fits += k[i] != FK_SAMPLE_WINDOW_NONE;
-    if (k[i] == FK_SAMPLE_WINDOW_NONE) k[i] = kmin;
+    if (k[i] == FK_SAMPLE_WINDOW_NONE) k[i] = fk_sample_min_half_window(order[i]);
+    info->order_count[order[i] / 2]++;
   }
+  int most = 1;
+  for (int j = 2; j <= 4; j++)
+    if (info->order_count[j] > info->order_count[most]) most = j;
   qsort(k, n, sizeof *k, cmp_long);
   info->half_window = k[n / 2];
   info->half_window_min = k[0];
   info->half_window_max = k[n - 1];
   info->smoothed = fits > 0;
+  return 2 * most;
+}
+
+/* The orders a track of n samples is fitted at: o->order, or with
+ * FK_SAMPLE_ORDER_AUTO each order whose fewest samples (for o's window)
+ * it has. Returns how many (0: none). */
+static int orders_to_try(const fk_sample_opts *o, size_t n, int orders[4]) {
+  int m = 0;
+  for (int order = 2; order <= 8; order += 2) {
+    const fk_sample_opts one = {order, o->half_window};
+    const size_t need = fk_sample_min_points(&one);
+    if ((o->order == order || o->order == FK_SAMPLE_ORDER_AUTO) && need && n >= need)
+      orders[m++] = order;
+  }
+  return m;
 }
 
 fk_status fk_frames_from_samples_into(const double *t, const fk_vec3 *p,
@@ -593,17 +645,23 @@ fk_status fk_frames_from_samples_into(const double *t, const fk_vec3 *p,
   fk_status st = check_track(t, p, n, &info->bad_index);
   if (st != FK_OK) return st;
   const size_t nblocks = (n + BLOCK - 1) / BLOCK;
-  fk_vec3 *sigma = malloc(nblocks * sizeof *sigma);
+  sample_src src = {.t = t, .p = p, .k = o->half_window};
+  src.norders = orders_to_try(o, n, src.orders);
+  fk_vec3 *sigma = malloc((size_t)src.norders * nblocks * sizeof *sigma);
   long *k_used = malloc(n * sizeof *k_used);
-  if (!sigma || !k_used) {
+  signed char *order_used = malloc(n);
+  if (!sigma || !k_used || !order_used) {
     free(sigma);
     free(k_used);
+    free(order_used);
     return FK_ENOMEM;
   }
-  fk_sample_pool_noise(t, p, n, o->order, sigma, &info->noise);
-  const sample_src src = {.t = t, .p = p, .order = o->order, .k = o->half_window,
-                          .block_sigma = sigma, .k_used = k_used};
-  out->order = o->order;
+  for (int q = src.norders - 1; q >= 0; q--) { /* the lowest order's overall noise last */
+    src.block_sigma[q] = sigma + (size_t)q * nblocks;
+    fk_sample_pool_noise(t, p, n, src.orders[q], sigma + (size_t)q * nblocks, &info->noise);
+  }
+  src.k_used = k_used;
+  src.order_used = order_used;
   out->step_mode = FK_STEP_WINDOW;
   out->degenerate_count = out->unverified_count = 0;
   out->so3_residual_max = 0.0;
@@ -612,11 +670,12 @@ fk_status fk_frames_from_samples_into(const double *t, const fk_vec3 *p,
   free(sigma);
   if (st == FK_OK) {
     out->step = out->half_span[n / 2];
-    windows_used(k_used, n, fk_sample_min_half_window(o->order), info);
+    out->order = windows_used(k_used, order_used, n, info);
     out->grid_stride = (size_t)info->half_window;
     integrate_arclength(out);
   }
   free(k_used);
+  free(order_used);
   if (st != FK_OK) return st;
   return out->degenerate_count == out->n ? FK_EDEGENERATE : FK_OK;
 }

@@ -52,6 +52,14 @@ size_t fk_sample_work_doubles(long k) {
 }
 
 size_t fk_sample_min_points(const fk_sample_opts *o) {
+  if (o && o->order == FK_SAMPLE_ORDER_AUTO) {
+    for (int order = 2; order <= 8; order += 2) {
+      const fk_sample_opts one = {order, o->half_window};
+      const size_t need = fk_sample_min_points(&one);
+      if (need) return need; /* the lowest order is the least demanding */
+    }
+    return 0;
+  }
   const long kmin = o ? fk_sample_min_half_window(o->order) : -1;
   if (kmin < 0) return 0;
   const long k = o->half_window;

@@ -76,6 +76,23 @@ static double diff_noise(const fk_sample_jet *narrow, const fk_sample_jet *wide,
   return FK_SAMPLE_NOISE_K * noise + rn[c] + rw[c];
 }
 
+/* The bias that the fit two degrees higher on the same window proves, per
+ * component of derivative m: trunc = 2 |D_g - D_q| less what its noise,
+ * K s 2 ||w_g - w_q||, can explain (0 when the noise can explain it all,
+ * as on noisy data). The bounds from wider windows assume the bias grows
+ * with the window; where it does not (a window lopsided about its sample
+ * on randomly spaced stamps, whose error stays the same over several
+ * widths while the lopsidedness shrinks) they see no growth and would
+ * claim none, but the higher degree on the window itself still sees it. */
+static void proven_bias(const fk_sample_jet *j, fk_vec3 sigma, int m, double out[3]) {
+  double tr[3], s[3], f[3];
+  components(j->jet.trunc[m], tr);
+  components(sigma, s);
+  components(j->floor, f);
+  const double k = FK_SAMPLE_NOISE_K * (j->gain[m] - j->fit_gain[m]);
+  for (int c = 0; c < 3; c++) out[c] = fmax(tr[c] - k * fmax(s[c], f[c]), 0.0);
+}
+
 void fk_sample_bound_wide(fk_sample_jet *sj, const fk_sample_jet *wide, int nwide,
                           fk_vec3 sigma, int order) {
   const int g = order + 2;
@@ -89,6 +106,8 @@ void fk_sample_bound_wide(fk_sample_jet *sj, const fk_sample_jet *wide, int nwid
       noise_part(w[q], sigma, m, nz[q]);
     }
     const double p_hi = g + 1 - m, p_lo = exponent_c2(m);
+    double proven[3];
+    proven_bias(sj, sigma, m, proven);
     for (int c = 0; c < 3; c++) {
       /* the exponent the data show, step by step along the chain: the
        * growth of consecutive differences, lower bound over upper; the
@@ -115,7 +134,7 @@ void fk_sample_bound_wide(fk_sample_jet *sj, const fk_sample_jet *wide, int nwid
         const double diff = fabs(d[0][c] - d[q][c]) + diff_noise(sj, w[q], sigma, m, c);
         bias = fmax(bias, diff / (pow(w[q]->jet.h / sj->jet.h, p) - 1.0));
       }
-      e[c] = bias + nz[0][c];
+      e[c] = fmax(bias, proven[c]) + nz[0][c];
     }
     sj->jet.err[m] = (fk_vec3){e[0], e[1], e[2]};
   }
@@ -231,7 +250,7 @@ static int make_jets(fk_sample_search *s, const double *t, const fk_vec3 *p, siz
   int made = 1;
   for (int j = a; j <= b; j++) {
     if (!state[j])
-      state[j] = fk_sample_fit_at(t, p, n, i, s->order, s->k[j], s->work[j], 0, &jet[j]) ? -1 : 1;
+      state[j] = fk_sample_fit_at(t, p, n, i, s->order, s->k[j], s->work[j], 1, &jet[j]) ? -1 : 1;
     made = made && state[j] > 0;
   }
   return made;

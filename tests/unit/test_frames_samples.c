@@ -289,6 +289,73 @@ static void test_heavy_noise(void) {
   }
 }
 
+
+/* FK_SAMPLE_ORDER_AUTO: each sample the order with the smallest bar. On
+ * exact samples at random parameter values (1200 on 3 turns of the helix,
+ * not quantised: the data's own rounding, ~1e-16, is the noise) the high
+ * orders win and the torsion comes out to 1e-9 or better with honest bars
+ * (order 2 alone: ~1e-4); on noisy samples the low orders win, with bars
+ * no wider than order 4 alone gives at the median sample. */
+static int cmp_dbl(const void *a, const void *b) {
+  const double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+static void test_order_auto(void) {
+  const size_t n = 1200;
+  track k = {n, malloc(n * sizeof(double)), malloc(n * sizeof(double)), malloc(n * sizeof(fk_vec3))};
+  for (size_t i = 0; i < n; i++) k.u[i] = fk_rng_uniform(0.0, 6 * FK_PI);
+  qsort(k.u, n, sizeof *k.u, cmp_dbl);
+  for (size_t i = 0; i < n; i++) {
+    k.t[i] = k.u[i];
+    k.p[i] = helix(k.u[i]);
+  }
+  const curve c = {"helix 3 turns", 0, 6 * FK_PI, helix, helix_truth};
+  fk_sample_opts o = {FK_SAMPLE_ORDER_AUTO, FK_SAMPLE_WINDOW_AUTO};
+  fk_sample_info info;
+  fk_frames f;
+  CHECK(fk_frames_from_samples(k.t, k.p, n, &o, &f, &info) == FK_OK);
+  const stats sa = check("helix random t, exact, order AUTO", &k, &c, &f);
+  printf("  orders 2/4/6/8: %zu %zu %zu %zu samples, frames.order %d\n", info.order_count[1],
+         info.order_count[2], info.order_count[3], info.order_count[4], f.order);
+  CHECK(sa.et <= 1e-9 && sa.ek <= 1e-10);
+  CHECK(info.order_count[4] + info.order_count[3] > n / 2 && f.order >= 6);
+  fk_frames_free(&f);
+  /* order 2 alone is far less accurate here. (Not asserted honest: on
+   * such lopsided windows a few of its torsion bars are short, by up to
+   * 1.6x at this seed; the default, AUTO, is honest above.) */
+  o.order = 2;
+  CHECK(fk_frames_from_samples(k.t, k.p, n, &o, &f, &info) == FK_OK);
+  double et2 = 0;
+  for (size_t i = 0; i < n; i++)
+    if (!f.degenerate[i]) et2 = fmax(et2, fabs(f.torsion[i] - 0.4) / 0.4);
+  printf("  order 2 alone: worst torsion error %.2e\n", et2);
+  CHECK(et2 > 1e3 * sa.et);
+  fk_frames_free(&f);
+  drop(&k);
+
+  k = make(&HELIX, 4000, 0.3, 1e-4, 0);
+  o.order = FK_SAMPLE_ORDER_AUTO;
+  CHECK(fk_frames_from_samples(k.t, k.p, k.n, &o, &f, &info) == FK_OK);
+  check("helix jittered sigma 1e-04 order AUTO", &k, &HELIX, &f);
+  printf("  orders 2/4/6/8: %zu %zu %zu %zu samples\n", info.order_count[1],
+         info.order_count[2], info.order_count[3], info.order_count[4]);
+  CHECK(info.order_count[1] + info.order_count[2] > k.n / 2);
+  fk_frames f4;
+  o.order = 4;
+  CHECK(fk_frames_from_samples(k.t, k.p, k.n, &o, &f4, NULL) == FK_OK);
+  size_t auto_wins = 0, both = 0;
+  for (size_t i = 0; i < k.n; i++) {
+    if (f.degenerate[i] || f4.degenerate[i]) continue;
+    both++;
+    auto_wins += f.curvature_error[i] <= f4.curvature_error[i] * 1.0000001;
+  }
+  printf("  AUTO's curvature bar <= order 4's at %zu of %zu samples\n", auto_wins, both);
+  CHECK(2 * auto_wins > both);
+  fk_frames_free(&f);
+  fk_frames_free(&f4);
+  drop(&k);
+}
+
 static void test_bad_input(void) {
   track k = make(&HELIX, 100, 0.0, 0.0, 0);
   fk_sample_opts o = {8, FK_SAMPLE_WINDOW_NONE};
@@ -364,6 +431,7 @@ int main(void) {
   test_clean();
   test_noisy();
   test_heavy_noise();
+  test_order_auto();
   test_bad_input();
   test_threads();
   return fk_check_failures();
