@@ -107,7 +107,7 @@ int main(int argc, char **argv) {
   fk_frames f;
   if (!p || !q || !t || !tq || make_track(0, p, t, clean_csv) ||
       make_track(NOISE, q, tq, noisy_csv) ||
-      fk_frames_from_samples(t, p, N, &(fk_sample_opts){2, FK_SAMPLE_WINDOW_NONE}, &f, NULL) !=
+      fk_frames_from_samples(t, p, N, &(fk_sample_opts){.order = 2, .half_window = FK_SAMPLE_WINDOW_NONE}, &f, NULL) !=
           FK_OK) {
     fprintf(stderr, "bench: cannot prepare the tracks in %s\n", dir);
     return 1;

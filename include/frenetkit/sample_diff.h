@@ -20,6 +20,7 @@
  *   double    fk_sample_score(const fk_sample_jet *sj);
  *   fk_sample_search *fk_sample_search_new(size_t n, int order);
  *   void      fk_sample_search_free(fk_sample_search *s);
+ *   void      fk_sample_search_quantum(fk_sample_search *s, fk_vec3 half_quantum);
  *   int       fk_sample_best_jet(fk_sample_search *s, const double *t,
  *                                const fk_vec3 *p, size_t n, size_t i,
  *                                fk_vec3 sigma, fk_sample_jet *out, long *k_used);
@@ -186,6 +187,13 @@ typedef struct fk_sample_opts {
   int order;        /* 2, 4, 6 or 8, or FK_SAMPLE_ORDER_AUTO */
   long half_window; /* FK_SAMPLE_WINDOW_AUTO, FK_SAMPLE_WINDOW_NONE, or k >= 1
                        samples each side (given by the user) */
+  fk_vec3 half_quantum; /* per component, >= 0: the most by which the data's
+                           rounding (printed decimals) can move a value, or
+                           0 if unknown. Rounding of a slowly changing value
+                           (heights to 1 cm on a gentle grade) is not white
+                           noise: its errors are alike over many samples, so
+                           each fit's noise is also bounded by half_quantum
+                           ||w||_1, whichever is larger (Bound, below). */
 } fk_sample_opts;
 
 typedef struct fk_sample_info {
@@ -214,6 +222,10 @@ typedef struct fk_sample_jet {
   fk_vec3 reuse[4];   /* the part of trunc a reused window's node mismatch
                          adds (0 when the weights were made afresh) */
   fk_vec3 floor;      /* the least sigma charged: the fit's own rounding */
+  double l1[4];       /* ||w_g||_1 + 2 ||w_g - w_q||_1: gain's 1-norm twin */
+  double fit_l1[4];   /* ||w_g||_1 */
+  fk_vec3 half_quantum; /* the data's rounding bound (fk_sample_opts); set by
+                           the caller after the fit, 0 from it */
   long stride;        /* the window's stride r (fk_sample_stride): 1 takes
                          every sample, so a wider such window holds every
                          node of a narrower one */
@@ -275,8 +287,8 @@ int fk_sample_jet_at(const double *t, const fk_vec3 *p, size_t n, size_t i, int 
                      long k, double *work, fk_sample_jet *out);
 
 /* Set err[0..3] from the pooled noise sigma >= 0 (per component):
- * trunc + K max(sigma, floor) gain, the floor being the fit's own rounding
- * (a few eps of the window's spread of values). */
+ * trunc + max(K max(sigma, floor) gain, half_quantum l1), the floor being
+ * the fit's own rounding (a few eps of the window's spread of values). */
 void fk_sample_bound(fk_sample_jet *sj, fk_vec3 sigma);
 
 /* Set err[0..3] of sj (half-span H) from the jets wide[0..nwide) of wider
@@ -302,6 +314,9 @@ double fk_sample_score(const fk_sample_jet *sj);
 typedef struct fk_sample_search fk_sample_search;
 fk_sample_search *fk_sample_search_new(size_t n, int order);
 void fk_sample_search_free(fk_sample_search *s); /* NULL: no-op */
+/* The data's rounding bound for every jet the search makes (fk_sample_opts
+ * half_quantum; 0 until set). */
+void fk_sample_search_quantum(fk_sample_search *s, fk_vec3 half_quantum);
 
 /* The bounded jet of sample i with the best score among the candidates
  * (see Window above), sigma the noise pooled around i; *k_used gets its

@@ -79,12 +79,6 @@
  *     (in the time column: neither a number nor an ISO 8601 date-time), or
  *     not finite (the message names the field by number and column);
  *   - geodetic: lat outside [-90, 90];
- *   - a time that does not exceed the previous row's (both lines named);
- *   - a repeated point: a row equal to the previous one (exactly, in every
- *     position coordinate: x, y, z; for geodetic lat, lon and h, and at a
- *     pole, lat = +-90 exactly, any two longitudes with the same h), which
- *     would be zero speed; points that differ by rounding only are not
- *     caught here (they are the differentiation's business);
  *   - nl2: front, left, up not an orthonormal right-handed frame to 1e-5:
  *     max(| |front| - 1 |, | |left| - 1 |, |front . left|,
  *     max_k |(front x left - up)_k|) > 1e-5. (Six printed decimals round
@@ -96,6 +90,13 @@
  *   - fewer than min_points points (the message says how many were found
  *     and how many are needed); an empty file (no header);
  *   - a file that cannot be read (the system's reason, strerror).
+ *
+ * Not checked here: the order of the times and repeated points. Rows come
+ * back in file order as read, so times may be equal or go backwards and a
+ * row may repeat the one before it (real logs do all three: placeholder
+ * dates, joined tracks, fixes written twice). Judging them, merging and
+ * dropping, and choosing the parameter is track_fixes.h's business
+ * (fk_track_fixes_apply), which says what it did.
  */
 #ifndef FRENETKIT_TRACK_TABLE_H
 #define FRENETKIT_TRACK_TABLE_H
@@ -122,7 +123,8 @@ typedef struct fk_track_table {
   fk_track_format format; /* the format read (never FK_TRACK_AUTO)        */
   size_t n;               /* number of points, >= min_points              */
   int has_time;           /* 1 if the file has a time column              */
-  double *time;           /* seconds, strictly increasing; NULL if none   */
+  double *time;           /* seconds, in file order (not checked: they may
+                             repeat or go back); NULL if none             */
   fk_vec3 *p;             /* xyz, nl2: metres (nl2 mapped to z-up);
                              geodetic: (lat deg, lon deg, h m) as read    */
   fk_vec3 *front, *left, *up; /* nl2 only, z-up, unit to 1e-5; else NULL  */

@@ -8,6 +8,7 @@
 #include "csv_table.h"
 #include "frenetkit/checks.h"
 #include "frenetkit/frames_vtp.h"
+#include "frenetkit/sample_diff.h"
 #include "frenetkit/tube.h"
 #include "frenetkit/vec3.h"
 #include "outset.h"
@@ -15,22 +16,28 @@
 #include "scene.h"
 
 const char fk_analysis_options_help[] =
-    "  --order K         difference order 2, 4, 6 or 8\n"
+    "  --order K         difference order 2, 4, 6 or 8 (track: or auto)\n"
     "  --tube-radius R   tube radius (default: 1/50 of the bounding box diagonal)\n"
     "  --tube-sides S    sides of the tube, 3..256 (default 12)\n"
     "  --csv             also write DIR/BASE.csv, one row per sample\n";
 
 void fk_analysis_options_init(fk_analysis_options *o, int default_order) {
-  *o = (fk_analysis_options){.order = default_order, .tube_sides = 12};
+  *o = (fk_analysis_options){.order = default_order, .tube_sides = 12,
+                              .auto_order = default_order == FK_SAMPLE_ORDER_AUTO};
 }
 
 int fk_analysis_option(fk_analysis_options *o, int argc, char **argv, int *i) {
   const char *a = argv[*i], *v;
   if (!strcmp(a, "--order")) {
     size_t order;
-    if (!(v = fk_option_value(argc, argv, i)) || fk_parse_size(a, v, 2, 8, &order)) return -1;
+    if (!(v = fk_option_value(argc, argv, i))) return -1;
+    if (o->auto_order && !strcmp(v, "auto")) {
+      o->order = FK_SAMPLE_ORDER_AUTO;
+      return 1;
+    }
+    if (fk_parse_size(a, v, 2, 8, &order)) return -1;
     if (order % 2) {
-      fk_cli_error("--order '%s' is not one of 2, 4, 6, 8", v);
+      fk_cli_error("--order '%s' is not one of %s2, 4, 6, 8", v, o->auto_order ? "auto, " : "");
       return -1;
     }
     o->order = (int)order;

@@ -30,12 +30,15 @@
 
 /* --order, --tube-radius, --tube-sides, --csv */
 typedef struct fk_analysis_options {
-  int order;
+  int order;          /* 2, 4, 6, 8, or FK_SAMPLE_ORDER_AUTO (tracks) */
+  int auto_order;     /* --order auto accepted: the command's default is it */
   double tube_radius; /* 0: 1/50 of the bounding box's diagonal */
   size_t tube_sides;
   int csv;
 } fk_analysis_options;
 
+/* default_order FK_SAMPLE_ORDER_AUTO (sample_diff.h; track) also lets
+ * --order take "auto". */
 void fk_analysis_options_init(fk_analysis_options *o, int default_order);
 /* Consume argv[*i] if it is one of those options: 1; 0 if not; -1 after a
  * message. */

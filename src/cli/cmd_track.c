@@ -1,9 +1,30 @@
-/* frenetkit track: a measured or designed track (a table of points) into
- * frames, curvature and torsion with error bars, and the rider's g-forces. */
+/* frenetkit track: a measured or designed track (a table of points or a GPX
+ * file) into frames, curvature and torsion with error bars, and the rider's
+ * g-forces.
+ *
+ * The steps, one file: read (track_input.h: a table, or each GPX segment
+ * its own table), clean each table (track_fixes.h: repeated fixes merged,
+ * unusable ones dropped, the parameter chosen), convert geodetic positions
+ * to east-north-up metres at one origin for the whole file, differentiate,
+ * add the rider's and the attitude's arrays, and only when every curve has
+ * been computed, write them: NAME for the first curve, NAME_2, NAME_3, ...
+ * for the further GPX segments, each its own set of files and report. A
+ * bad input therefore writes nothing.
+ *
+ * The report's "track" section (JSON): format ("xyz", "geodetic", "nl2" or
+ * "gpx"), points (after cleaning), points_read, parameter ("time",
+ * "chord_length": the chords of the points, or "fitted_chord_length": the
+ * chords of the first fit's positions, see fit() below), parameter_asked,
+ * time_stamps (track_fixes.h's time state in words), half_window,
+ * smoothed, noise, origin (geodetic), gpx {version, segment, segments,
+ * kind, track, trkseg, name} (GPX), and fixes {repeated, stationary,
+ * same_time, no_height, time_missing, time_backwards: {count, first_line,
+ * ref_line}, flat, time_equal}. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "analysis.h"
 #include "args.h"
@@ -11,42 +32,64 @@
 #include "commands.h"
 #include "frenetkit/geo.h"
 #include "frenetkit/sample_diff.h"
+#include "frenetkit/track_fixes.h"
 #include "frenetkit/track_table.h"
 #include "frenetkit/vec3.h"
 #include "rider_arrays.h"
+#include "track_input.h"
 
 static const char help_head[] =
-    "usage: frenetkit track FILE [--format auto|xyz|geodetic|nl2] [--origin LAT,LON,H]\n"
-    "                       [--smooth auto|none|K] [--order K] [--speed V0 ...]\n"
-    "                       [-o DIR] [--name BASE] [--csv] [...]\n"
+    "usage: frenetkit track FILE [--format auto|xyz|geodetic|nl2|gpx] [--origin LAT,LON,H]\n"
+    "                       [--parameter auto|time|arclength] [--smooth auto|none|K]\n"
+    "                       [--order K] [--speed V0 ...] [-o DIR] [--name BASE] [--csv] [...]\n"
     "\n"
-    "Reads a track, a table of points, differentiates the samples (non-uniform\n"
-    "differences, or least-squares fits for noisy data, with error bars) and\n"
-    "writes the same files as 'frenetkit analyze', plus the rider's g-forces\n"
-    "when the table has time stamps or --speed is given.\n"
+    "Reads a track, a table of points or a GPX file, differentiates the samples\n"
+    "(non-uniform differences, or least-squares fits for noisy data, with error\n"
+    "bars) and writes the same files as 'frenetkit analyze', plus the rider's\n"
+    "g-forces when the parameter is the time or --speed is given.\n"
     "  xyz       header x,y,z or t,x,y,z (metres, seconds)\n"
     "  geodetic  header lat,lon,h or time,lat,lon,h (degrees, metres), taken to\n"
     "            east-north-up metres at --origin (default: the first point),\n"
     "            with heading, pitch and roll arrays (the Euler angles of (23.40))\n"
     "  nl2       the track spline NoLimits 2 exports (position, front, left, up)\n"
-    "The parameter is the time where the table has one, else the chord length.\n"
+    "  gpx       GPX 1.0 or 1.1 (trk/trkseg/trkpt, rte/rtept; lat, lon, ele, time),\n"
+    "            recognised by its content whatever the file's name; read as\n"
+    "            geodetic. Each segment is its own curve: NAME, NAME_2, NAME_3 ...,\n"
+    "            each its own files and report, all at one origin\n"
+    "Real logs are cleaned first, and the report says what was done: a fix that\n"
+    "repeats the one before (the same time and place) is merged; one at the same\n"
+    "time in another place is dropped; points without a height are dropped (none\n"
+    "has one: a flat track, h = 0). Time stamps that are all equal, missing on\n"
+    "some fixes or going backwards make the parameter the arc length.\n"
     "\n"
-    "  --format F        the table's format (default auto: from its header)\n"
+    "  --format F        the file's format (default auto: GPX by its content, else\n"
+    "                    the table's header)\n"
     "  --origin LAT,LON,H  geodetic: the east-north-up origin\n"
+    "  --parameter P     auto (default: the time where it is usable, else the arc\n"
+    "                    length), time (refused where unusable), or arclength. The\n"
+    "                    arc length: consecutive fixes at one place merged, a fit on\n"
+    "                    the chord length of the points, then, where it smoothed,\n"
+    "                    the final fit on the chord length of its fitted positions\n"
+    "                    (the noise is in the points' chords, not the fitted curve's)\n"
     "  --smooth S        auto (default: a window chosen from the data), none (the\n"
     "                    fewest samples the order needs: clean data), or K samples\n"
     "                    each side (a least-squares fit)\n";
 static const char help_tail[] =
     "\n"
-    "--order defaults to 2 (fits of degree order + 2), the best for measured, noisy\n"
-    "data; 4 or 8 suit clean designed tracks (NoLimits 2 exports, formulas).\n"
-    "exit status: 0 success, 1 failure (a bad table: FILE:LINE: what is wrong),\n"
-    "2 usage error.\n";
+    "--order auto (the default, but 2 for GPS logs: roads and speed profiles are\n"
+    "only twice differentiable at their joins) lets each sample take the order\n"
+    "(2, 4, 6 or 8; fits of degree order + 2) with the smallest bar: on clean data\n"
+    "a high order with a narrow window, on noisy data a low order with a wide one.\n"
+    "exit status: 0 success, 1 failure (a bad file: FILE:LINE: what is wrong;\n"
+    "nothing written), 2 usage error.\n";
 
 typedef struct options {
   const char *path;
   fk_track_format format;
+  int gpx; /* --format gpx */
+  fk_track_parameter parameter;
   int have_origin;
+  int order_given; /* --order given: else auto, order 2 for GPS logs */
   double origin[3];
   fk_sample_opts smooth;
   fk_output_options out;
@@ -54,6 +97,29 @@ typedef struct options {
   fk_rider_cli rider;
   char base[256];
 } options;
+
+/* One curve: the table file's, or one GPX segment's. Never moved once
+ * begun (the analysis points into itself). */
+typedef struct track_curve {
+  const options *o;
+  const fk_track_input *in;
+  size_t index;
+  fk_track_table tab;
+  fk_track_fixes fixes;
+  const char *parameter; /* "time", "chord_length", "fitted_chord_length" */
+  long fitted_fault;     /* > 0: the line where the fitted chord was zero */
+  char name[300];        /* the output base */
+  char what[400];        /* track_input's description; "" for a table */
+  char label[FK_PATH_MAX + 64]; /* messages: FILE, or FILE:LINE: segment K of N */
+  fk_output_options out;
+  fk_analysis a;
+  fk_curve curve;
+  fk_rider_cli rider;
+  fk_sample_info info;
+  fk_sample_opts smooth; /* the options' window and order, the curve's rounding */
+  fk_vec3 quantum;       /* the printed quantum of the coordinates as read */
+  double origin[3];
+} track_curve;
 
 /* The file's name without folders and extension: the default base name. */
 static void base_name(const char *path, char *out, size_t len) {
@@ -80,11 +146,12 @@ static int parse_options(int argc, char **argv, options *o) {
   o->path = argv[1];
   base_name(o->path, o->base, sizeof o->base);
   fk_output_options_init(&o->out, o->base);
-  fk_analysis_options_init(&o->a, 2);
+  fk_analysis_options_init(&o->a, FK_SAMPLE_ORDER_AUTO);
   fk_rider_cli_init(&o->rider);
   o->smooth.half_window = FK_SAMPLE_WINDOW_AUTO;
   for (int i = 2; i < argc; i++) {
     const char *a = argv[i], *v;
+    if (!strcmp(a, "--order")) o->order_given = 1;
     int used = fk_output_option(&o->out, argc, argv, &i);
     if (!used) used = fk_analysis_option(&o->a, argc, argv, &i);
     if (!used) used = fk_rider_option(&o->rider, argc, argv, &i);
@@ -92,8 +159,11 @@ static int parse_options(int argc, char **argv, options *o) {
     if (used) continue;
     if (!strcmp(a, "--format")) {
       if (!(v = fk_option_value(argc, argv, &i))) return -1;
-      if (fk_track_format_parse(v, &o->format)) {
-        fk_cli_error("--format '%s' is not one of auto, xyz, geodetic, nl2", v);
+      /* gpx is the CLI's: track_table.h reads tables only (track_input.h). */
+      o->gpx = !strcmp(v, "gpx");
+      if (o->gpx) o->format = FK_TRACK_AUTO;
+      else if (fk_track_format_parse(v, &o->format)) {
+        fk_cli_error("--format '%s' is not one of auto, xyz, geodetic, nl2, gpx", v);
         return -1;
       }
     } else if (!strcmp(a, "--origin")) {
@@ -104,6 +174,12 @@ static int parse_options(int argc, char **argv, options *o) {
         return -1;
       }
       o->have_origin = 1;
+    } else if (!strcmp(a, "--parameter")) {
+      if (!(v = fk_option_value(argc, argv, &i))) return -1;
+      if (fk_track_parameter_parse(v, &o->parameter)) {
+        fk_cli_error("--parameter '%s' is not one of auto, time, arclength", v);
+        return -1;
+      }
     } else if (!strcmp(a, "--smooth")) {
       if (!(v = fk_option_value(argc, argv, &i)) || parse_smooth(v, &o->smooth)) {
         if (v) fk_cli_error("--smooth '%s' is not auto, none or a number of samples", v);
@@ -119,76 +195,370 @@ static int parse_options(int argc, char **argv, options *o) {
   return fk_rider_options_check(&o->rider, 1);
 }
 
-/* Geodetic rows (lat, lon, h) to east-north-up metres at the origin, which
- * goes to origin[3]. */
-static int to_enu(const options *o, fk_track_table *tab, fk_geo_enu **enu, double *origin) {
-  const fk_vec3 first = tab->p[0];
-  origin[0] = o->have_origin ? o->origin[0] : first.x;
-  origin[1] = o->have_origin ? o->origin[1] : first.y;
-  origin[2] = o->have_origin ? o->origin[2] : first.z;
+/* "time stamps ..." of a time state, for messages and the summary. */
+static void time_reason(const fk_track_fixes *r, char *buf, size_t len) {
+  switch (r->time) {
+  case FK_TRACK_TIME_EQUAL: {
+    double v = r->time_equal;
+    char iso[40] = "";
+    /* Seconds since 1970 (track_table.h): shown as a date when they look
+     * like one (1990 .. 2200), since a placeholder date is the usual cause. */
+    if (v >= 631152000.0 && v < 7258118400.0) {
+      time_t s = (time_t)floor(v);
+      struct tm *g = gmtime(&s);
+      if (g) strftime(iso, sizeof iso, " (%Y-%m-%dT%H:%M:%SZ)", g);
+    }
+    snprintf(buf, len, "the time stamps are all equal, %.17g s%s: they carry no information",
+             v, iso);
+    break;
+  }
+  case FK_TRACK_TIME_MISSING:
+    snprintf(buf, len, "%zu fix%s no time stamp (first line %ld)", r->time_missing.count,
+             r->time_missing.count == 1 ? " has" : "es have", r->time_missing.line);
+    break;
+  case FK_TRACK_TIME_BACKWARDS:
+    snprintf(buf, len, "the time goes backwards at %zu fix%s (first line %ld, before line %ld's time)",
+             r->backwards.count, r->backwards.count == 1 ? "" : "es", r->backwards.line,
+             r->backwards.ref_line);
+    break;
+  case FK_TRACK_TIME_NOT_ASKED:
+    snprintf(buf, len, "--parameter arclength: the time stamps are set aside");
+    break;
+  default: snprintf(buf, len, "%s", fk_track_time_state_text(r->time)); break;
+  }
+}
+
+/* The rules of track_fixes.h on c->tab. 0, or -1 after a message. */
+static int clean(track_curve *c) {
+  const char *path = c->o->path;
+  fk_status st = fk_track_fixes_apply(&c->tab, c->o->parameter, &c->fixes);
+  if (st == FK_ENONFINITE) {
+    fk_cli_error("%s:%ld: a coordinate or time is not finite", path, c->fixes.bad_line);
+    return -1;
+  }
+  if (st != FK_OK) {
+    char why[256];
+    time_reason(&c->fixes, why, sizeof why);
+    if (c->fixes.bad_line > 0)
+      fk_cli_error("%s:%ld: --parameter time: %s", path, c->fixes.bad_line, why);
+    else
+      fk_cli_error("%s: --parameter time: %s", c->label, why);
+    return -1;
+  }
+  return 0;
+}
+
+/* Enough points for the window, after cleaning (and merging zero chords). */
+static int enough(const track_curve *c, size_t min_points) {
+  if (c->tab.n >= min_points) return 0;
+  fk_cli_error("%s: %zu point%s%s, at least %zu needed", c->label, c->tab.n,
+               c->tab.n == 1 ? "" : "s",
+               c->fixes.n_in > c->tab.n ? " left after merging and dropping" : "", min_points);
+  return -1;
+}
+
+/* The origin: --origin, else the first fix of the file's first curve. */
+static int make_enu(const options *o, const fk_track_table *first, fk_geo_enu **enu,
+                    double *origin) {
+  origin[0] = o->have_origin ? o->origin[0] : first->p[0].x;
+  origin[1] = o->have_origin ? o->origin[1] : first->p[0].y;
+  origin[2] = o->have_origin ? o->origin[2] : first->p[0].z;
   if (fk_geo_enu_create(origin[0], origin[1], origin[2], enu) != FK_OK) {
     fk_cli_error("--origin: %s", fk_geo_error());
     return -1;
   }
+  return 0;
+}
+
+/* Geodetic rows (lat, lon, h) to east-north-up metres. */
+static int to_enu(const char *path, const fk_geo_enu *enu, fk_track_table *tab) {
   for (size_t i = 0; i < tab->n; i++) {
     fk_vec3 g = tab->p[i];
-    if (fk_geo_enu_forward(*enu, g.x, g.y, g.z, &tab->p[i], NULL) != FK_OK) {
-      fk_cli_error("%s:%ld: %s", o->path, tab->line[i], fk_geo_error());
+    if (fk_geo_enu_forward(enu, g.x, g.y, g.z, &tab->p[i], NULL) != FK_OK) {
+      fk_cli_error("%s:%ld: %s", path, tab->line[i], fk_geo_error());
       return -1;
     }
   }
   return 0;
 }
 
-/* The parameter: the time stamps, else the chord length from the first point. */
-static int parameter(const options *o, const fk_track_table *tab, double *t) {
-  if (tab->has_time) {
-    memcpy(t, tab->time, tab->n * sizeof *t);
-    return 0;
-  }
-  t[0] = 0;
+/* 1 if coordinate c changes by less than 10 quanta q from fix to fix at
+ * more than a tenth of the fixes: a slowly changing value (a height on a
+ * gentle grade), whose rounding errors are alike over many fixes. */
+static int slowly_changing(const fk_track_table *tab, int c, double q) {
+  size_t slow = 0;
   for (size_t i = 1; i < tab->n; i++) {
-    double d = fk_vec3_dist(tab->p[i], tab->p[i - 1]);
-    if (!(d > 0)) { /* e.g. longitudes 360 degrees apart */
-      fk_cli_error("%s:%ld: repeated point (the same position as line %ld)", o->path,
-                   tab->line[i], tab->line[i - 1]);
-      return -1;
-    }
-    t[i] = t[i - 1] + d;
+    const fk_vec3 a = tab->p[i], b = tab->p[i - 1];
+    const double d = c == 0 ? a.x - b.x : c == 1 ? a.y - b.y : a.z - b.z;
+    slow += fabs(d) < 10 * q;
+  }
+  return q > 0 && 10 * slow > tab->n;
+}
+
+/* The rounding bound of a GPS log's coordinates (fk_sample_opts'
+ * half_quantum): half the quantum of the coordinates as read (lat, lon to
+ * 1e-6 or 1e-8 degrees, heights to 1 m or 1 cm), where they change slowly
+ * (slowly_changing; elsewhere the rounding errors of successive fixes are
+ * independent, and the measured noise covers them as it covers the
+ * rounding of every table), through the map to east-north-up metres: its
+ * Jacobian at the first fix, by differences of one quantum (the map is
+ * linear to ~1e-9 over that, and its Jacobian changes by ~1.6e-4 per km
+ * across the track, which the bound's 1% margin covers). Tables of x, y, z
+ * are not given one: their printed digits may be exact (integers of a
+ * designed curve), and the measured noise covers their rounding. */
+static int rounding_bound(const fk_geo_enu *enu, const fk_track_table *tab, fk_vec3 q,
+                          fk_vec3 *half) {
+  *half = (fk_vec3){0, 0, 0};
+  if (!enu) return 0;
+  if (!slowly_changing(tab, 0, q.x)) q.x = 0;
+  if (!slowly_changing(tab, 1, q.y)) q.y = 0;
+  if (!slowly_changing(tab, 2, q.z)) q.z = 0;
+  const fk_vec3 g = tab->p[0], step[3] = {{q.x, 0, 0}, {0, q.y, 0}, {0, 0, q.z}};
+  fk_vec3 e0, e, sum = {0, 0, 0};
+  if (fk_geo_enu_forward(enu, g.x, g.y, g.z, &e0, NULL) != FK_OK) return -1;
+  for (int k = 0; k < 3; k++) {
+    const fk_vec3 h = fk_vec3_add(g, step[k]);
+    if (fk_geo_enu_forward(enu, h.x, h.y, h.z, &e, NULL) != FK_OK) return -1;
+    const fk_vec3 d = fk_vec3_sub(e, e0);
+    sum = fk_vec3_add(sum, (fk_vec3){fabs(d.x), fabs(d.y), fabs(d.z)});
+  }
+  *half = fk_vec3_scale(sum, 0.5 * 1.01);
+  return 0;
+}
+
+/* The cumulative chord length of p from 0; 0, or the first i (>= 1) whose
+ * chord does not advance it (it cannot be a parameter then). */
+static size_t chords(const fk_vec3 *p, size_t n, double *t) {
+  t[0] = 0;
+  for (size_t i = 1; i < n; i++) {
+    t[i] = t[i - 1] + fk_vec3_dist(p[i], p[i - 1]);
+    if (!(t[i] > t[i - 1])) return i;
   }
   return 0;
 }
 
-typedef struct track_section {
-  const options *o;
-  const fk_track_table *tab;
-  fk_sample_info info;
-  double origin[3];
-} track_section;
+static int fit_error(const track_curve *c, fk_status st, size_t min_points) {
+  const char *path = c->o->path;
+  size_t i = c->info.bad_index, n = c->tab.n;
+  if (st == FK_EINVAL && i < n)
+    fk_cli_error("%s:%ld: the parameter does not increase", path, c->tab.line[i]);
+  else if (st == FK_EINVAL)
+    fk_cli_error("%s: %zu points are too few for the window (at least %zu)", c->label, n,
+                 min_points);
+  else if (st == FK_ENONFINITE && i < n)
+    fk_cli_error("%s:%ld: not finite", path, c->tab.line[i]);
+  else
+    fk_analysis_status_error(st, c->label, 0, n);
+  return -1;
+}
 
-static void track_json(FILE *f, const void *ctx) {
-  const track_section *s = ctx;
-  fprintf(f, "\"track\": {\"format\": \"%s\", \"points\": %zu, \"parameter\": \"%s\", ",
-          fk_track_format_name(s->tab->format), s->tab->n,
-          s->tab->has_time ? "time" : "chord_length");
-  fprintf(f, "\"half_window\": %ld, \"smoothed\": %s, \"noise\": ", s->info.half_window,
-          s->info.smoothed ? "true" : "false");
-  fk_json_vec(f, s->info.noise);
-  if (s->tab->format == FK_TRACK_GEODETIC) {
-    fputs(", \"origin\": ", f);
-    fk_json_vec(f, (fk_vec3){s->origin[0], s->origin[1], s->origin[2]});
+/* The frames of c on its parameter. Time: one fit. Arc length: the first
+ * fit on the chord length of the points, then, where it smoothed, the final
+ * fit on the chord length of its fitted positions: the noise of the points
+ * is in their chords (a chord of noisy points is longer than the curve's
+ * by ~sigma^2 / h and jitters by ~sigma), not in the smooth curve's, and a
+ * parameter with the noise in it moves the points along the curve
+ * (sample_diff.h, "Parameter"). The chord of the fitted positions is the
+ * arc length to O(h^2 kappa^2) relative, which no frame depends on (they
+ * are invariant under a change of parameter); only its smoothness matters.
+ * Without smoothing the fitted positions are the points to rounding, and
+ * the second fit would be the first. */
+static int fit(track_curve *c, size_t min_points) {
+  const fk_track_table *tab = &c->tab;
+  const size_t n = tab->n;
+  double *t = malloc(n * sizeof *t), *t2 = NULL;
+  int rc = -1;
+  if (!t) {
+    fk_cli_error("out of memory");
+    return -1;
   }
+  fk_status st;
+  if (c->fixes.parameter == FK_TRACK_PARAMETER_TIME) {
+    memcpy(t, tab->time, n * sizeof *t);
+    c->parameter = "time";
+  } else {
+    size_t bad = chords(tab->p, n, t);
+    if (bad) {
+      fk_cli_error("%s:%ld: the chord from line %ld is too short to advance the arc length "
+                   "(%.3g m at %.17g m)", c->o->path, tab->line[bad], tab->line[bad - 1],
+                   fk_vec3_dist(tab->p[bad], tab->p[bad - 1]), t[bad - 1]);
+      goto done;
+    }
+    c->parameter = "chord_length";
+  }
+  st = fk_frames_from_samples_into(t, tab->p, &c->smooth, &c->a.frames, &c->info);
+  if (st != FK_OK && st != FK_EDEGENERATE) goto fail;
+  if (c->fixes.parameter != FK_TRACK_PARAMETER_TIME && c->info.smoothed) {
+    if (!(t2 = malloc(n * sizeof *t2))) {
+      fk_cli_error("out of memory");
+      goto done;
+    }
+    size_t bad = chords(c->a.frames.point, n, t2);
+    if (bad) {
+      c->fitted_fault = tab->line[bad]; /* keep the first fit, and say so */
+    } else {
+      c->parameter = "fitted_chord_length";
+      st = fk_frames_from_samples_into(t2, tab->p, &c->smooth, &c->a.frames, &c->info);
+    }
+  }
+  if (st == FK_OK) {
+    rc = 0;
+    goto done;
+  }
+fail:
+  fit_error(c, st, min_points);
+done:
+  free(t);
+  free(t2);
+  return rc;
+}
+
+/* ---- the report's "track" section ----------------------------------------- */
+
+static void json_event(FILE *f, const char *key, fk_track_fix_event e) {
+  fprintf(f, "\"%s\": {\"count\": %zu, \"first_line\": ", key, e.count);
+  if (e.count) fprintf(f, "%ld", e.line);
+  else fputs("null", f);
+  fputs(", \"ref_line\": ", f);
+  if (e.count && e.ref_line > 0) fprintf(f, "%ld", e.ref_line);
+  else fputs("null", f);
   fputc('}', f);
 }
 
+static const char *format_name(const track_curve *c) {
+  return c->in->gpx ? "gpx" : fk_track_format_name(c->tab.format);
+}
+
+static void track_json(FILE *f, const void *ctx) {
+  const track_curve *c = ctx;
+  const fk_track_fixes *r = &c->fixes;
+  fprintf(f, "\"track\": {\"format\": \"%s\", \"points\": %zu, \"points_read\": %zu, ",
+          format_name(c), c->tab.n, r->n_in);
+  fprintf(f, "\"parameter\": \"%s\", \"parameter_asked\": \"%s\", \"time_stamps\": ",
+          c->parameter, fk_track_parameter_name(c->o->parameter));
+  fk_json_str(f, fk_track_time_state_text(r->time));
+  if (c->smooth.order == FK_SAMPLE_ORDER_AUTO) fputs(", \"order\": \"auto\"", f);
+  else fprintf(f, ", \"order\": %d", c->smooth.order);
+  fprintf(f, ", \"orders_used\": {\"2\": %zu, \"4\": %zu, \"6\": %zu, \"8\": %zu}",
+          c->info.order_count[1], c->info.order_count[2], c->info.order_count[3],
+          c->info.order_count[4]);
+  fprintf(f, ", \"half_window\": %ld, \"smoothed\": %s, \"noise\": ", c->info.half_window,
+          c->info.smoothed ? "true" : "false");
+  fk_json_vec(f, c->info.noise);
+  fputs(", \"quantum\": ", f);
+  fk_json_vec(f, c->quantum);
+  fputs(", \"rounding\": ", f);
+  fk_json_vec(f, c->smooth.half_quantum);
+  if (c->tab.format == FK_TRACK_GEODETIC) {
+    fputs(", \"origin\": ", f);
+    fk_json_vec(f, (fk_vec3){c->origin[0], c->origin[1], c->origin[2]});
+  }
+  if (c->in->gpx) {
+    const fk_track_piece *p = &c->in->piece[c->index];
+    fprintf(f, ", \"gpx\": {\"version\": \"%s\", \"segment\": %zu, \"segments\": %zu, "
+               "\"kind\": \"%s\", \"track\": %zu, \"trkseg\": ",
+            c->in->gpx_version == 11 ? "1.1" : c->in->gpx_version == 10 ? "1.0" : "",
+            c->index + 1, c->in->n, p->kind == FK_GPX_ROUTE ? "rte" : "trk", p->track + 1);
+    if (p->kind == FK_GPX_TRACK) fprintf(f, "%zu", p->part + 1);
+    else fputs("null", f);
+    fputs(", \"name\": ", f);
+    if (p->name) fk_json_str(f, p->name);
+    else fputs("null", f);
+    fputc('}', f);
+  }
+  fputs(", \"fixes\": {", f);
+  json_event(f, "repeated", r->repeated);
+  fputs(", ", f);
+  json_event(f, "stationary", r->stationary);
+  fputs(", ", f);
+  json_event(f, "same_time", r->same_time);
+  fputs(", ", f);
+  json_event(f, "no_height", r->no_height);
+  fputs(", ", f);
+  json_event(f, "time_missing", r->time_missing);
+  fputs(", ", f);
+  json_event(f, "time_backwards", r->backwards);
+  fprintf(f, ", \"flat\": %s, \"time_equal\": ", r->flat ? "true" : "false");
+  fk_json_num(f, r->time_equal);
+  fputs("}}", f);
+}
+
+static const char *param_words(const char *p) {
+  return !strcmp(p, "time")                  ? "time"
+         : !strcmp(p, "fitted_chord_length") ? "arc length (of the fitted curve)"
+                                             : "arc length (chords of the points)";
+}
+
+/* "N fix(es) ... (first line L[, ... line M])" */
+static void summary_event(FILE *f, int *first, const char *what_one, const char *what_many,
+                          fk_track_fix_event e, const char *ref) {
+  if (!e.count) return;
+  fprintf(f, "  %-16s%zu %s (first line %ld", *first ? "fixes" : "", e.count,
+          e.count == 1 ? what_one : what_many, e.line);
+  if (ref && e.ref_line > 0) fprintf(f, ", %s line %ld", ref, e.ref_line);
+  fputs(")\n", f);
+  *first = 0;
+}
+
 static void track_summary(FILE *f, const void *ctx) {
-  const track_section *s = ctx;
-  fprintf(f, "  track           %s: %zu points (%s), parameter %s, window %ld samples%s,\n"
+  const track_curve *c = ctx;
+  const fk_track_fixes *r = &c->fixes;
+  char n_text[64];
+  if (r->n_in != c->tab.n) snprintf(n_text, sizeof n_text, "%zu of %zu", c->tab.n, r->n_in);
+  else snprintf(n_text, sizeof n_text, "%zu", c->tab.n);
+  fprintf(f, "  track           %s: %s points (%s), parameter %s, window %ld samples%s,\n"
              "                  noise (%.3g, %.3g, %.3g)\n",
-          s->o->path, s->tab->n, fk_track_format_name(s->tab->format),
-          s->tab->has_time ? "time" : "chord length", 2 * s->info.half_window + 1,
-          s->info.smoothed ? " (least squares)" : "", s->info.noise.x, s->info.noise.y,
-          s->info.noise.z);
+          c->o->path, n_text, c->what[0] ? c->what : format_name(c),
+          param_words(c->parameter), 2 * c->info.half_window + 1,
+          c->info.smoothed ? " (least squares)" : "", c->info.noise.x, c->info.noise.y,
+          c->info.noise.z);
+  const fk_vec3 q = c->quantum, hq = c->smooth.half_quantum;
+  if (q.x > 0 || q.y > 0 || q.z > 0)
+    fprintf(f, "  rounding        printed to (%.3g, %.3g, %.3g): each coordinate within +-(%.3g, "
+               "%.3g, %.3g) m\n", q.x, q.y, q.z, hq.x, hq.y, hq.z);
+  if (c->smooth.order == FK_SAMPLE_ORDER_AUTO)
+    fprintf(f, "  orders          chosen per sample: 2 at %zu, 4 at %zu, 6 at %zu, 8 at %zu\n",
+            c->info.order_count[1], c->info.order_count[2], c->info.order_count[3],
+            c->info.order_count[4]);
+  int first = 1;
+  summary_event(f, &first, "repeated fix merged", "repeated fixes merged", r->repeated,
+                "the same as");
+  summary_event(f, &first, "fix at one place merged (zero chord)",
+                "fixes at one place merged (zero chord)", r->stationary, "the place of");
+  summary_event(f, &first, "fix at the time of another, elsewhere, dropped",
+                "fixes at the time of another, elsewhere, dropped", r->same_time, "the time of");
+  summary_event(f, &first, "fix without a height dropped", "fixes without a height dropped",
+                r->no_height, NULL);
+  if (r->flat) fprintf(f, "  %-16sno heights: a flat track (h = 0)\n", first ? "fixes" : "");
+  if (r->time != FK_TRACK_TIME_USED && r->time != FK_TRACK_TIME_NONE) {
+    char why[256];
+    time_reason(r, why, sizeof why);
+    fprintf(f, "  parameter       the arc length: %s\n", why);
+  }
+  if (c->fitted_fault > 0)
+    fprintf(f, "  parameter       the chords of the points: the fitted curve's chord is zero at "
+               "line %ld\n", c->fitted_fault);
+}
+
+/* ---- the command ------------------------------------------------------------ */
+
+/* Frames, report sections and arrays of one curve (not yet written). */
+static int analyse(track_curve *c, const fk_geo_enu *enu, size_t min_points) {
+  const int timed = c->fixes.parameter == FK_TRACK_PARAMETER_TIME;
+  if (fk_analysis_begin(&c->a, c->tab.n) || fit(c, min_points)) return -1;
+  c->curve = (fk_curve){.name = c->name, .summary = c->o->path};
+  c->a.report.curve = &c->curve;
+  c->a.report.source = c->o->path;
+  c->a.report.t0 = c->a.frames.t[0];
+  c->a.report.t1 = c->a.frames.t[c->tab.n - 1];
+  if (fk_report_add_section(&c->a.report, (fk_report_section){track_json, track_summary, c}) ||
+      fk_analysis_add_rmf(&c->a) ||
+      (fk_rider_wanted(&c->rider, timed) &&
+       fk_add_rider_arrays(&c->a, &c->rider, timed, c->tab.up)) ||
+      (enu && fk_add_attitude_arrays(&c->a, c->rider.up, c->rider.left, fk_attitude_axes_enu,
+                                     enu)))
+    return -1;
+  return 0;
 }
 
 int fk_cmd_track(int argc, char **argv) {
@@ -204,58 +574,77 @@ int fk_cmd_track(int argc, char **argv) {
   if (parse_options(argc, argv, &o)) return FK_EXIT_USAGE;
 
   int rc = FK_EXIT_FAILURE;
-  fk_track_table tab = {0};
+  fk_track_input in = {0};
+  track_curve *cs = NULL;
+  size_t nc = 0;
   fk_geo_enu *enu = NULL;
-  fk_analysis a = {0};
-  double *t = NULL;
-  char err[FK_PATH_MAX + 256];
+  double origin[3] = {0, 0, 0};
   size_t min_points = fk_sample_min_points(&o.smooth);
-  if (fk_track_table_read(o.path, o.format, min_points, &tab, err, sizeof err) != FK_OK) {
-    fk_cli_error("%s", err);
-    goto done;
-  }
-  track_section sec = {.o = &o, .tab = &tab};
-  if (fk_rider_options_check(&o.rider, tab.has_time) ||
-      (tab.format == FK_TRACK_GEODETIC && to_enu(&o, &tab, &enu, sec.origin)) ||
-      fk_analysis_begin(&a, tab.n))
-    goto done;
-  if (!(t = malloc(tab.n * sizeof *t))) {
+  if (fk_track_input_read(o.path, o.gpx, o.format, min_points, &in)) goto done;
+  if (!(cs = calloc(in.n, sizeof *cs))) {
     fk_cli_error("out of memory");
     goto done;
   }
-  if (parameter(&o, &tab, t)) goto done;
-
-  fk_status st = fk_frames_from_samples_into(t, tab.p, &o.smooth, &a.frames, &sec.info);
-  if (st != FK_OK) {
-    size_t i = sec.info.bad_index;
-    if (st == FK_EINVAL && i < tab.n)
-      fk_cli_error("%s:%ld: the parameter does not increase", o.path, tab.line[i]);
-    else if (st == FK_EINVAL)
-      fk_cli_error("%s: %zu points are too few for the window (at least %zu)", o.path, tab.n,
-                   min_points);
-    else if (st == FK_ENONFINITE && i < tab.n)
-      fk_cli_error("%s:%ld: not finite", o.path, tab.line[i]);
+  /* Read and clean every curve before any is computed: a bad fix anywhere
+   * refuses the file. */
+  for (; nc < in.n; nc++) {
+    track_curve *c = &cs[nc];
+    c->o = &o;
+    c->in = &in;
+    c->index = nc;
+    c->tab = in.piece[nc].tab; /* taken over */
+    memset(&in.piece[nc].tab, 0, sizeof in.piece[nc].tab);
+    fk_track_piece_describe(&in, nc, c->what, sizeof c->what);
+    if (nc == 0) snprintf(c->name, sizeof c->name, "%s", o.out.name);
+    else snprintf(c->name, sizeof c->name, "%s_%zu", o.out.name, nc + 1);
+    c->out = o.out;
+    c->out.name = c->name;
+    if (in.n > 1)
+      snprintf(c->label, sizeof c->label, "%s:%ld: segment %zu of %zu", o.path, c->tab.line[0],
+               nc + 1, in.n);
     else
-      fk_analysis_status_error(st, o.path, 0, tab.n);
-    goto done;
+      snprintf(c->label, sizeof c->label, "%s", o.path);
+    if (clean(c)) {
+      nc++;
+      goto done;
+    }
   }
-  fk_curve curve = {.name = o.out.name, .summary = o.path};
-  a.report.curve = &curve;
-  a.report.source = o.path;
-  a.report.t0 = a.frames.t[0];
-  a.report.t1 = a.frames.t[tab.n - 1];
-  if (fk_report_add_section(&a.report, (fk_report_section){track_json, track_summary, &sec}) ||
-      fk_analysis_add_rmf(&a) ||
-      (fk_rider_wanted(&o.rider, tab.has_time) &&
-       fk_add_rider_arrays(&a, &o.rider, tab.has_time, tab.up)) ||
-      (enu && fk_add_attitude_arrays(&a, o.rider.up, o.rider.left, fk_attitude_axes_enu, enu)) ||
-      fk_analysis_write(&a, &o.out, &o.a))
+  if (cs[0].tab.format == FK_TRACK_GEODETIC && make_enu(&o, &cs[0].tab, &enu, origin))
     goto done;
+  o.rider.enu = enu;
+  for (size_t k = 0; k < nc; k++) {
+    track_curve *c = &cs[k];
+    memcpy(c->origin, origin, sizeof origin);
+    c->quantum = fk_track_quantum(c->tab.p, c->tab.n);
+    c->smooth = o.smooth;
+    /* GPS logs: roads and speed profiles are twice differentiable at their
+     * joins only, where the higher orders' bias bounds do not hold */
+    if (!o.order_given && enu) c->smooth.order = 2;
+    if (c->tab.n && rounding_bound(enu, &c->tab, c->quantum, &c->smooth.half_quantum)) {
+      fk_cli_error("%s:%ld: %s", o.path, c->tab.line[0], fk_geo_error());
+      goto done;
+    }
+    if ((enu && to_enu(o.path, enu, &c->tab)) ||
+        fk_track_fixes_merge_zero_chords(&c->tab, &c->fixes) != FK_OK ||
+        enough(c, min_points) ||
+        fk_rider_options_check(&o.rider, c->fixes.parameter == FK_TRACK_PARAMETER_TIME))
+      goto done;
+    c->rider = o.rider; /* each curve its own rider (it outlives the report) */
+  }
+  for (size_t k = 0; k < nc; k++)
+    if (analyse(&cs[k], enu, min_points)) goto done;
+  /* Each curve's set is all or nothing (outset.h); a write that fails
+   * after an earlier curve was written leaves that one, named on stdout. */
+  for (size_t k = 0; k < nc; k++)
+    if (fk_analysis_write(&cs[k].a, &cs[k].out, &o.a)) goto done;
   rc = FK_EXIT_OK;
 done:
-  free(t);
-  fk_analysis_free(&a);
+  for (size_t k = 0; k < nc; k++) {
+    fk_analysis_free(&cs[k].a);
+    fk_track_table_free(&cs[k].tab);
+  }
+  free(cs);
   fk_geo_enu_free(enu);
-  fk_track_table_free(&tab);
+  fk_track_input_free(&in);
   return rc;
 }

@@ -1,6 +1,7 @@
 #include "rider_arrays.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "args.h"
@@ -13,7 +14,20 @@ const char fk_rider_options_help[] =
     "  --drag K          drag, a deceleration K v^2 (1/m; default 0)\n"
     "  --lift            a chain pulls the train at V0 up to the highest point\n"
     "  --heartline H     the forces at the rider's heart, H m above the track\n"
-    "  --gravity G       m/s^2 (default 9.80665)\n";
+    "  --gravity G       m/s^2 (default 9.80665)\n"
+    "  --vehicle V       whose up the rider feels: coaster (the file's up vectors,\n"
+    "                    NoLimits 2, else banked for zero lateral force), ground\n"
+    "                    (cars, bikes, trains, runners: the horizontal road's up, so\n"
+    "                    a flat turn is lateral g; adds the \"ground\" report: speed,\n"
+    "                    grade, tightest turn, stops), aircraft (coordinated flight:\n"
+    "                    banked for zero lateral force, up vectors ignored), or auto\n"
+    "                    (default: ground on a geodetic track, coaster otherwise)\n";
+
+static const char *const vehicle_names[] = {"auto", "coaster", "ground", "aircraft"};
+
+const char *fk_vehicle_name(fk_vehicle v) {
+  return (unsigned)v < sizeof vehicle_names / sizeof *vehicle_names ? vehicle_names[v] : "?";
+}
 
 void fk_rider_cli_init(fk_rider_cli *r) {
   memset(r, 0, sizeof *r);
@@ -47,6 +61,16 @@ int fk_rider_option(fk_rider_cli *r, int argc, char **argv, int *i) {
     return (v = fk_option_value(argc, argv, i)) && !fk_parse_double(a, v, &r->opts.heartline)
                ? 1 : -1;
   }
+  if (!strcmp(a, "--vehicle")) {
+    if (!(v = fk_option_value(argc, argv, i))) return -1;
+    for (size_t k = 0; k < sizeof vehicle_names / sizeof *vehicle_names; k++)
+      if (!strcmp(v, vehicle_names[k])) {
+        r->vehicle = (fk_vehicle)k;
+        return 1;
+      }
+    fk_cli_error("--vehicle '%s' is not one of coaster, ground, aircraft, auto", v);
+    return -1;
+  }
   if (!strcmp(a, "--gravity")) {
     if (non_negative(a, argc, argv, i, &r->opts.gravity) < 0) return -1;
     if (r->opts.gravity == 0) {
@@ -78,9 +102,12 @@ int fk_rider_options_check(const fk_rider_cli *r, int timed_input) {
     fk_cli_error("%s needs --speed V0 (speed from energy)", missing);
     return -1;
   }
-  if (!timed_input && (r->opts.heartline != 0 || r->opts.gravity != FK_STANDARD_GRAVITY)) {
+  if (!timed_input && (r->opts.heartline != 0 || r->opts.gravity != FK_STANDARD_GRAVITY ||
+                       r->vehicle != FK_VEHICLE_AUTO)) {
     fk_cli_error("%s needs --speed V0 or a track with time stamps",
-                 r->opts.heartline != 0 ? "--heartline" : "--gravity");
+                 r->opts.heartline != 0                   ? "--heartline"
+                 : r->opts.gravity != FK_STANDARD_GRAVITY ? "--gravity"
+                                                          : "--vehicle");
     return -1;
   }
   return 0;
@@ -94,11 +121,50 @@ static size_t highest_point_end(const fk_frames *f) {
   return top + 1;
 }
 
+/* The message for a failed fk_rider_compute. */
+static void rider_error(fk_status st, const fk_rider_cli *r, const fk_frames *f) {
+  const size_t i = r->sum.bad_sample;
+  const double t = i < f->n ? f->t[i] : 0.0;
+  if (st == FK_EDEGENERATE) /* rider.h: at least one sample needs a tangent */
+    fk_cli_error("rider physics: no sample has a tangent (the speed is zero within its error "
+                 "bar everywhere), so the rider has no direction");
+  else if (st == FK_EINVAL && i < f->n && r->vehicle_used == FK_VEHICLE_GROUND)
+    /* rider.h: an up vector parallel to T; the road's up is z */
+    fk_cli_error("--vehicle ground: the track is vertical at sample %zu (t = %.17g), where a "
+                 "road has no up (the horizontal is not defined); use --vehicle aircraft or "
+                 "coaster for a track that climbs vertically", i, t);
+  else if (st == FK_EINVAL && i < f->n && r->opts.up)
+    fk_cli_error("rider physics: the file's up vector is parallel to the track at sample %zu "
+                 "(t = %.17g); use --vehicle aircraft to bank for zero lateral force instead",
+                 i, t);
+  else
+    fk_cli_error("rider physics: %s at sample %zu (t = %.17g)", fk_status_str(st), i, t);
+}
+
+/* The vehicle that auto stands for (rider_arrays.h). */
+static fk_vehicle resolve_vehicle(const fk_rider_cli *r) {
+  if (r->vehicle != FK_VEHICLE_AUTO) return r->vehicle;
+  return r->enu ? FK_VEHICLE_GROUND : FK_VEHICLE_COASTER;
+}
+
 int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec3 *up) {
   fk_vtk_poly *p = a->poly;
   fk_rider out = {0};
+  fk_vec3 *road_up = NULL;
+  r->vehicle_used = resolve_vehicle(r);
   r->opts.timed = timed && !r->energy;
-  r->opts.up = up;
+  if (r->vehicle_used == FK_VEHICLE_GROUND) {
+    /* rider.h makes each up[i] perpendicular to T_i: (0, 0, 1) becomes the
+     * horizontal road's up in the vertical plane through T */
+    if (!(road_up = malloc(a->frames.n * sizeof *road_up))) {
+      fk_cli_error("out of memory for the road's up vectors");
+      return -1;
+    }
+    for (size_t i = 0; i < a->frames.n; i++) road_up[i] = (fk_vec3){0, 0, 1};
+  }
+  r->opts.up = r->vehicle_used == FK_VEHICLE_GROUND ? road_up
+               : r->vehicle_used == FK_VEHICLE_COASTER ? up
+                                                        : NULL; /* aircraft: banked */
   r->opts.lift_end = r->lift ? highest_point_end(&a->frames) : 0;
   r->frames = &a->frames;
   if (!(out.speed = fk_vtk_poly_array_f64(p, "rider_speed", 1)) ||
@@ -114,19 +180,16 @@ int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec
       !(out.weightless = fk_vtk_poly_array_u8(p, "weightless", 1)) ||
       !(out.weightless_possible = fk_vtk_poly_array_u8(p, "weightless_possible", 1))) {
     fk_cli_error("cannot allocate the rider arrays: %s", fk_vtk_poly_error(p));
+    free(road_up);
     return -1;
   }
   fk_status st = fk_rider_compute(&a->frames, a->rmf_normal, &r->opts, &out, &r->sum);
-  if (st != FK_OK) {
-    size_t i = r->sum.bad_sample;
-    const double t = i < a->frames.n ? a->frames.t[i] : 0.0;
-    if (st == FK_EDEGENERATE) /* rider.h: at least one sample needs a tangent */
-      fk_cli_error("rider physics: no sample has a tangent (the speed is zero within its error "
-                   "bar everywhere), so the rider has no direction");
-    else
-      fk_cli_error("rider physics: %s at sample %zu (t = %.17g)", fk_status_str(st), i, t);
-    return -1;
-  }
+  if (st != FK_OK) rider_error(st, r, &a->frames);
+  /* the rider keeps no pointer to the up vectors: the road's go now */
+  free(road_up);
+  r->opts.up = r->vehicle_used == FK_VEHICLE_COASTER ? up : NULL;
+  if (st != FK_OK) return -1;
+  r->speed = out.speed;
   r->g[0] = out.g_vertical;
   r->g[1] = out.g_lateral;
   r->g[2] = out.g_longitudinal;
@@ -135,6 +198,12 @@ int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec
   r->g_error[2] = out.g_longitudinal_error;
   if (fk_report_add_section(&a->report, (fk_report_section){fk_rider_report_json,
                                                             fk_rider_report_summary, r}))
+    return -1;
+  if (r->vehicle_used == FK_VEHICLE_GROUND &&
+      (fk_ground_report_compute(r, &r->ground) ||
+       fk_report_add_section(&a->report, (fk_report_section){fk_ground_report_json,
+                                                             fk_ground_report_summary,
+                                                             &r->ground})))
     return -1;
   r->up = out.up;
   r->left = out.left;

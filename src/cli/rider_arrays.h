@@ -1,29 +1,67 @@
 /* rider_arrays.h -- rider physics (rider.h) on the command line: the
  * options, the point arrays of the curve file and the report's "rider"
- * section, shared by analyze and track. */
+ * section (and, for a ground vehicle, "ground"), shared by analyze and
+ * track. */
 #ifndef FK_CLI_RIDER_ARRAYS_H
 #define FK_CLI_RIDER_ARRAYS_H
 
 #include "analysis.h"
+#include "frenetkit/geo.h"
 #include "frenetkit/rider.h"
+#include "ground_report.h"
+
+/* --vehicle: which way is the rider's up (rider.h, "The rider's frame").
+ *   coaster   the file's up vectors where it has them (NoLimits 2), else
+ *             banked for zero lateral force;
+ *   ground    the horizontal road's up: (0, 0, 1) made perpendicular to T
+ *             (cars, bikes, trains, runners: a flat turn is felt as lateral
+ *             g = v^2 kappa / g); refused where T is vertical (rider.h: an
+ *             up parallel to T), with a message naming the sample. rider.h
+ *             takes a given up as exact; this one turns with T's error dT,
+ *             which moves g_vertical by up to |f_perp| dT |T_z| / |T_h| and
+ *             g_lateral by that over |T_h| to first order (0 on a level
+ *             road, 6 % of |f_perp| dT on a 6 % grade): a term their bars
+ *             do not include;
+ *   aircraft  coordinated flight (section 23.6): banked for zero lateral
+ *             force, the file's up vectors ignored;
+ *   auto      ground on a geodetic track (enu given), else coaster. */
+typedef enum fk_vehicle {
+  FK_VEHICLE_AUTO = 0,
+  FK_VEHICLE_COASTER,
+  FK_VEHICLE_GROUND,
+  FK_VEHICLE_AIRCRAFT
+} fk_vehicle;
+
+/* "auto", "coaster", "ground", "aircraft"; "?" for anything else. */
+const char *fk_vehicle_name(fk_vehicle v);
 
 typedef struct fk_rider_cli {
   int energy;         /* --speed given: speed from energy */
   int lift;           /* --lift: a chain up to the highest point */
+  fk_vehicle vehicle; /* --vehicle, FK_VEHICLE_AUTO by default */
   fk_rider_opts opts;
+  /* set by the command before fk_add_rider_arrays: the east-north-up frame
+     of a geodetic track (NULL otherwise); picks ground under auto and gives
+     the ground report its latitudes and longitudes. Not owned. */
+  const fk_geo_enu *enu;
   /* after fk_add_rider_arrays: */
+  fk_vehicle vehicle_used; /* never auto */
   fk_rider_summary sum;
   const fk_frames *frames;
   const fk_vec3 *up, *left; /* the rider's frame, in the polydata */
+  const double *speed;      /* the rider's speed (m/s), in the polydata */
   const double *g[3], *g_error[3]; /* vertical, lateral, longitudinal */
+  fk_ground_report ground;  /* vehicle_used == FK_VEHICLE_GROUND */
 } fk_rider_cli;
 
 void fk_rider_cli_init(fk_rider_cli *r);
-/* --speed V0, --friction MU, --drag K, --lift, --heartline H, --gravity G:
- * 1 if argv[*i] is one (consumed), 0 if not, -1 after a message. */
+/* --speed V0, --friction MU, --drag K, --lift, --heartline H, --gravity G,
+ * --vehicle V: 1 if argv[*i] is one (consumed), 0 if not, -1 after a
+ * message (one line naming the option and the bad value). */
 int fk_rider_option(fk_rider_cli *r, int argc, char **argv, int *i);
 /* After the options: -1 after a message if they do not fit together
- * (friction, drag, lift or heartline without --speed, ...). timed_input: the
+ * (friction, drag, lift without --speed; heartline, gravity or a vehicle
+ * without --speed or time stamps, ...). timed_input: the
  * curve's parameter is time (a track with time stamps). */
 int fk_rider_options_check(const fk_rider_cli *r, int timed_input);
 extern const char fk_rider_options_help[];
@@ -35,8 +73,11 @@ int fk_rider_wanted(const fk_rider_cli *r, int timed_input);
  * fk_analysis_add_rmf), add the arrays rider_speed, rider_time, g_vertical,
  * g_lateral, g_longitudinal, g_vertical_error, g_lateral_error,
  * g_longitudinal_error, rider_up, rider_left, weightless, weightless_possible
- * to a->poly, and the report section "rider" (rider_report.h). up: the track's own up vectors or NULL.
- * r must outlive the report. Returns 0, or -1 after a message. */
+ * to a->poly, and the report section "rider" (rider_report.h), and for a
+ * ground vehicle "ground" (ground_report.h). up: the track's own up vectors
+ * or NULL; used by the coaster only. r->enu as above. r must outlive the
+ * report. Returns 0, or -1 after a message (for a ground vehicle on a
+ * vertical tangent, one naming the sample). */
 int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec3 *up);
 
 #endif

@@ -1,8 +1,10 @@
 /* The report's "rider" section. Every claim is made only as far as the
  * bars allow (rider.h, "Verdicts with bars"):
  *
- * JSON: each extreme is {value, error, sample, t, arclength, bound,
- *   could_exceed, farthest}: the value certainly reached at sample (its bar
+ * JSON: vehicle (coaster, ground or aircraft: the one used), vehicle_option
+ *   (as given, auto by default) and up (where the rider's up comes from:
+ *   "file", "road" or "banked"). Each extreme is {value, error, sample, t,
+ *   arclength, bound, could_exceed, farthest}: the value certainly reached at sample (its bar
  *   error), the farthest the true extreme can be within the bars (bound;
  *   null when a sample is unverified: unbounded), how many samples' bars
  *   reach beyond value +- error and the one reaching farthest ({sample,
@@ -12,7 +14,8 @@
  *   (no sample even possibly beyond), false (one certainly) or null
  *   (undecided: some possibly, none certainly), and comfort.verdict says
  *   the same in a word.
- * Summary: the extremes as before; a line under a component when a bar
+ * Summary: the vehicle and where its up comes from (and whether auto chose
+ *   it); the extremes as before; a line under a component when a bar
  *   could move its extreme visibly (by half the last printed digit, RES_G
  *   below, or more), with the number of such samples and the farthest; the weightless
  *   samples (certain, possible) when there are any; the comfort verdict
@@ -76,6 +79,12 @@ static void json_count(FILE *o, const char *key, fk_rider_count c, const fk_fram
   fputc('}', o);
 }
 
+/* Where the rider's up comes from (rider_arrays.h, fk_vehicle). */
+static const char *up_source(const fk_rider_cli *r) {
+  if (r->vehicle_used == FK_VEHICLE_GROUND) return "road";
+  return r->opts.up ? "file" : "banked";
+}
+
 /* within, beyond or undecided (rider.h) */
 static const char *comfort_verdict(const fk_rider_summary *s) {
   if (s->over_vertical_max.certain + s->under_vertical_min.certain + s->beyond_lateral.certain)
@@ -93,7 +102,13 @@ void fk_rider_report_json(FILE *o, const void *ctx) {
   const fk_extreme *ext[3][2] = {{&s->vertical_max, &s->vertical_min},
                                  {&s->lateral_max, &s->lateral_min},
                                  {&s->longitudinal_max, &s->longitudinal_min}};
-  fprintf(o, "\"rider\": {\n    \"mode\": \"%s\", \"v0\": ", r->energy ? "energy" : "timed");
+  fprintf(o, "\"rider\": {\n    \"mode\": \"%s\", \"vehicle\": ", r->energy ? "energy" : "timed");
+  fk_json_str(o, fk_vehicle_name(r->vehicle_used));
+  fputs(", \"vehicle_option\": ", o);
+  fk_json_str(o, fk_vehicle_name(r->vehicle));
+  fputs(", \"up\": ", o);
+  fk_json_str(o, up_source(r));
+  fputs(", \"v0\": ", o);
   fk_json_num(o, r->energy ? r->opts.v0 : NAN);
   fputs(", \"friction\": ", o); fk_json_num(o, r->opts.friction);
   fputs(", \"drag\": ", o); fk_json_num(o, r->opts.drag);
@@ -237,6 +252,15 @@ void fk_rider_report_summary(FILE *o, const void *ctx) {
   fprintf(o, "  rider           %s, speed max %.3f m/s (s = %.1f m), ride %.2f s\n",
           r->energy ? "speed from energy" : "speed from the time stamps", s->speed_max.value,
           f->arclength[s->speed_max.sample < f->n ? s->speed_max.sample : 0], s->duration);
+  const char *how = r->vehicle_used == FK_VEHICLE_GROUND     ? "the horizontal road's up"
+                    : r->vehicle_used == FK_VEHICLE_AIRCRAFT ? "coordinated flight: banked for "
+                                                               "zero lateral force"
+                    : r->opts.up                             ? "the file's up vectors"
+                                                             : "banked for zero lateral force";
+  fprintf(o, "  vehicle         %s (%s; %s)\n", fk_vehicle_name(r->vehicle_used), how,
+          r->vehicle != FK_VEHICLE_AUTO ? "--vehicle"
+          : r->enu ? "auto: a geodetic track, --vehicle to change"
+                   : "auto: not a geodetic track, --vehicle to change");
   const size_t end = s->stall_sample; /* the samples reached (n if no stall) */
   print_component(o, "g vertical", s->vertical_min, s->vertical_max, r->g[0], r->g_error[0], f,
                   end);

@@ -136,6 +136,7 @@ typedef struct sample_src {
   const fk_vec3 *block_sigma[4]; /* fk_sample_pool_noise's, per 64 samples, per order */
   long *k_used;                  /* each sample's half window (AUTO's choice) */
   signed char *order_used;       /* each sample's order */
+  fk_vec3 half_quantum;          /* fk_sample_opts' */
 } sample_src;
 
 /* One contiguous chunk [i0, i1) of the samples, swept by one thread. Its
@@ -407,6 +408,7 @@ static fk_status sweep_samples(chunk *c) {
   fk_status st = FK_OK;
   for (int q = 0; q < s->norders && st == FK_OK; q++) {
     if (search) st = (ss[q] = fk_sample_search_new(n, s->orders[q])) ? FK_OK : FK_ENOMEM;
+    if (ss[q]) fk_sample_search_quantum(ss[q], s->half_quantum);
     else st = (work[q] = calloc(fk_sample_work_doubles(s->k), sizeof(double))) ? FK_OK : FK_ENOMEM;
   }
   fk_quat last_q = {0, 0, 0, 0};
@@ -425,6 +427,7 @@ static fk_status sweep_samples(chunk *c) {
         rc = fk_sample_best_jet(ss[q], s->t, s->p, n, (size_t)i, sigma, &cand, &kq);
       } else {
         rc = fk_sample_jet_at(s->t, s->p, n, (size_t)i, s->orders[q], s->k, work[q], &cand);
+        cand.half_quantum = s->half_quantum;
         if (rc == 0) fk_sample_bound(&cand, sigma);
       }
       const double score = rc == 0 ? fk_sample_score(&cand) : INFINITY;
@@ -625,7 +628,7 @@ static int windows_used(long *k, const signed char *order, size_t n, fk_sample_i
 static int orders_to_try(const fk_sample_opts *o, size_t n, int orders[4]) {
   int m = 0;
   for (int order = 2; order <= 8; order += 2) {
-    const fk_sample_opts one = {order, o->half_window};
+    const fk_sample_opts one = {.order = order, .half_window = o->half_window};
     const size_t need = fk_sample_min_points(&one);
     if ((o->order == order || o->order == FK_SAMPLE_ORDER_AUTO) && need && n >= need)
       orders[m++] = order;
@@ -645,7 +648,7 @@ fk_status fk_frames_from_samples_into(const double *t, const fk_vec3 *p,
   fk_status st = check_track(t, p, n, &info->bad_index);
   if (st != FK_OK) return st;
   const size_t nblocks = (n + BLOCK - 1) / BLOCK;
-  sample_src src = {.t = t, .p = p, .k = o->half_window};
+  sample_src src = {.t = t, .p = p, .k = o->half_window, .half_quantum = o->half_quantum};
   src.norders = orders_to_try(o, n, src.orders);
   fk_vec3 *sigma = malloc((size_t)src.norders * nblocks * sizeof *sigma);
   long *k_used = malloc(n * sizeof *k_used);

@@ -264,8 +264,8 @@ static fk_status heartline(const fk_frames *f, const fk_rider_opts *o,
                            work *w, const fk_rider_summary *s) {
   const size_t n = f->n, end = s->stalled ? s->stall_sample : n;
   const double g = o->gravity, H = o->heartline;
-  fk_sample_opts so = {f->order >= 2 && f->order <= 8 ? f->order : 8,
-                       FK_SAMPLE_WINDOW_NONE};
+  fk_sample_opts so = {.order = f->order >= 2 && f->order <= 8 ? f->order : 8,
+                       .half_window = FK_SAMPLE_WINDOW_NONE};
   if (n < fk_sample_min_points(&so)) return FK_EINVAL;
   fk_vec3 *hp = malloc(n * sizeof *hp);
   if (!hp) return FK_ENOMEM;

@@ -54,7 +54,7 @@ size_t fk_sample_work_doubles(long k) {
 size_t fk_sample_min_points(const fk_sample_opts *o) {
   if (o && o->order == FK_SAMPLE_ORDER_AUTO) {
     for (int order = 2; order <= 8; order += 2) {
-      const fk_sample_opts one = {order, o->half_window};
+      const fk_sample_opts one = {.order = order, .half_window = o->half_window};
       const size_t need = fk_sample_min_points(&one);
       if (need) return need; /* the lowest order is the least demanding */
     }
@@ -469,6 +469,8 @@ int fk_sample_fit_at(const double *t, const fk_vec3 *p, size_t n, size_t i, int 
     out->reuse[m] = (fk_vec3){l1g * shift[0] * sm, l1g * shift[1] * sm, l1g * shift[2] * sm};
     out->gain[m] = meta[2 + m] * sm;
     out->fit_gain[m] = meta[10 + m] * sm;
+    out->l1[m] = l1 * sm;
+    out->fit_l1[m] = l1g * sm;
     sm *= inv_s;
   }
   /* The fit's own rounding: each product w_j (p_j - p_i) is exact to an
@@ -483,7 +485,10 @@ int fk_sample_fit_at(const double *t, const fk_vec3 *p, size_t n, size_t i, int 
 void fk_sample_bound(fk_sample_jet *sj, fk_vec3 sigma) {
   const fk_vec3 s = {fmax(sigma.x, sj->floor.x), fmax(sigma.y, sj->floor.y),
                      fmax(sigma.z, sj->floor.z)};
-  for (int m = 0; m < 4; m++)
-    sj->jet.err[m] =
-        fk_vec3_add(sj->jet.trunc[m], fk_vec3_scale(s, FK_SAMPLE_NOISE_K * sj->gain[m]));
+  const fk_vec3 q = sj->half_quantum;
+  for (int m = 0; m < 4; m++) {
+    const double k = FK_SAMPLE_NOISE_K * sj->gain[m], l = sj->l1[m];
+    const fk_vec3 noise = {fmax(k * s.x, l * q.x), fmax(k * s.y, l * q.y), fmax(k * s.z, l * q.z)};
+    sj->jet.err[m] = fk_vec3_add(sj->jet.trunc[m], noise);
+  }
 }

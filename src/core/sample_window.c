@@ -39,10 +39,11 @@ static double exponent_c2(int m) { return m <= 1 ? 3.0 - m : 1.0; }
 /* Per component of one derivative: the noise bound K s ||w|| plus the
  * reuse mismatch, the part of a jet's error that is not its bias. */
 static void noise_part(const fk_sample_jet *j, fk_vec3 sigma, int m, double out[3]) {
-  const double k = FK_SAMPLE_NOISE_K * j->fit_gain[m];
-  out[0] = k * fmax(sigma.x, j->floor.x) + j->reuse[m].x;
-  out[1] = k * fmax(sigma.y, j->floor.y) + j->reuse[m].y;
-  out[2] = k * fmax(sigma.z, j->floor.z) + j->reuse[m].z;
+  const double k = FK_SAMPLE_NOISE_K * j->fit_gain[m], l = j->fit_l1[m];
+  const fk_vec3 q = j->half_quantum;
+  out[0] = fmax(k * fmax(sigma.x, j->floor.x), l * q.x) + j->reuse[m].x;
+  out[1] = fmax(k * fmax(sigma.y, j->floor.y), l * q.y) + j->reuse[m].y;
+  out[2] = fmax(k * fmax(sigma.z, j->floor.z), l * q.z) + j->reuse[m].z;
 }
 
 static void components(fk_vec3 v, double out[3]) {
@@ -62,8 +63,9 @@ static void components(fk_vec3 v, double out[3]) {
  * mismatches. */
 static double diff_noise(const fk_sample_jet *narrow, const fk_sample_jet *wide, fk_vec3 sigma,
                          int m, int c) {
-  double s[3], fn[3], fw[3], rn[3], rw[3];
+  double s[3], fn[3], fw[3], rn[3], rw[3], hq[3];
   components(sigma, s);
+  components(narrow->half_quantum, hq);
   components(narrow->floor, fn);
   components(wide->floor, fw);
   components(narrow->reuse[m], rn);
@@ -73,7 +75,9 @@ static double diff_noise(const fk_sample_jet *narrow, const fk_sample_jet *wide,
   const double noise = narrow->stride == 1 && wide->stride == 1
                            ? sqrt(fmax(sn * sn * gn * gn - sw * sw * gw * gw, 0.0))
                            : sn * gn + sw * gw;
-  return FK_SAMPLE_NOISE_K * noise + rn[c] + rw[c];
+  /* rounding alike at every node: ||w_H - w_rhoH||_1 <= the sum */
+  const double rounding = hq[c] * (narrow->fit_l1[m] + wide->fit_l1[m]);
+  return fmax(FK_SAMPLE_NOISE_K * noise, rounding) + rn[c] + rw[c];
 }
 
 /* The bias that the fit two degrees higher on the same window proves, per
@@ -85,12 +89,14 @@ static double diff_noise(const fk_sample_jet *narrow, const fk_sample_jet *wide,
  * widths while the lopsidedness shrinks) they see no growth and would
  * claim none, but the higher degree on the window itself still sees it. */
 static void proven_bias(const fk_sample_jet *j, fk_vec3 sigma, int m, double out[3]) {
-  double tr[3], s[3], f[3];
+  double tr[3], s[3], f[3], hq[3];
   components(j->jet.trunc[m], tr);
   components(sigma, s);
   components(j->floor, f);
+  components(j->half_quantum, hq);
   const double k = FK_SAMPLE_NOISE_K * (j->gain[m] - j->fit_gain[m]);
-  for (int c = 0; c < 3; c++) out[c] = fmax(tr[c] - k * fmax(s[c], f[c]), 0.0);
+  const double l = j->l1[m] - j->fit_l1[m];
+  for (int c = 0; c < 3; c++) out[c] = fmax(tr[c] - fmax(k * fmax(s[c], f[c]), l * hq[c]), 0.0);
 }
 
 void fk_sample_bound_wide(fk_sample_jet *sj, const fk_sample_jet *wide, int nwide,
@@ -210,6 +216,7 @@ struct fk_sample_search {
   int last_c;
   long k[MAX_CANDIDATES];
   double *work[MAX_CANDIDATES];
+  fk_vec3 half_quantum;
 };
 
 fk_sample_search *fk_sample_search_new(size_t n, int order) {
@@ -237,6 +244,10 @@ fk_sample_search *fk_sample_search_new(size_t n, int order) {
   return s;
 }
 
+void fk_sample_search_quantum(fk_sample_search *s, fk_vec3 half_quantum) {
+  s->half_quantum = half_quantum;
+}
+
 void fk_sample_search_free(fk_sample_search *s) {
   if (!s) return;
   for (int c = 0; c < s->count; c++) free(s->work[c]);
@@ -249,8 +260,10 @@ static int make_jets(fk_sample_search *s, const double *t, const fk_vec3 *p, siz
                      size_t i, int a, int b, fk_sample_jet *jet, signed char *state) {
   int made = 1;
   for (int j = a; j <= b; j++) {
-    if (!state[j])
+    if (!state[j]) {
       state[j] = fk_sample_fit_at(t, p, n, i, s->order, s->k[j], s->work[j], 1, &jet[j]) ? -1 : 1;
+      jet[j].half_quantum = s->half_quantum;
+    }
     made = made && state[j] > 0;
   }
   return made;
@@ -269,6 +282,7 @@ int fk_sample_best_jet(fk_sample_search *s, const double *t, const fk_vec3 *p, s
   /* the interpolant on the fewest nodes, always: a candidate, and the
    * narrowest window every other must agree with (agree_with) */
   if (fk_sample_jet_at(t, p, n, i, s->order, FK_SAMPLE_WINDOW_NONE, s->work[0], &jet[0]) == 0) {
+    jet[0].half_quantum = s->half_quantum;
     fk_sample_bound(&jet[0], sigma);
     bounded[0] = 1;
     best = fk_sample_score(&jet[0]);

@@ -340,12 +340,6 @@ static int header_schema(const parser *ps, span hdr, long line, char *sep_out,
   return -1;
 }
 
-/* Per-row state the checks compare against. */
-typedef struct previous {
-  long line;
-  span time_text;
-} previous;
-
 /* Split the row at *pos into fields (at most MAX_COLS kept) up to the end
  * of its line, and advance *pos past the '\n'. Returns the number of
  * fields. One byte loop: faster than memchr for fields of a few bytes. */
@@ -369,7 +363,7 @@ static int scan_row(const char **pos, const char *end, char sep, span *f) {
  * t. Returns 0 or -1 (message set). */
 static int parse_row(const parser *ps, const schema *sc, span hdrf[],
                      char sep, const char **pos, const char *end, long line,
-                     fk_track_table *t, size_t i, previous *prev) {
+                     fk_track_table *t, size_t i) {
   span f[MAX_COLS];
   double v[MAX_COLS];
   int nf = scan_row(pos, end, sep, f);
@@ -409,16 +403,9 @@ static int parse_row(const parser *ps, const schema *sc, span hdrf[],
     return -1;
   }
   const double *q = v + sc->has_time;
-  span time_text = sc->has_time ? field_text(f[0]) : (span){NULL, 0};
   if (sc->format == FK_TRACK_GEODETIC && !(q[0] >= -90 && q[0] <= 90)) {
     span x = field_text(f[sc->has_time]);
     fail(ps, line, "latitude '%.*s' is outside [-90, 90]", (int)x.n, x.s);
-    return -1;
-  }
-  if (sc->has_time && i > 0 && !(v[0] > t->time[i - 1])) {
-    fail(ps, line, "time '%.*s' is not after '%.*s' on line %ld: time must "
-         "increase strictly", (int)time_text.n, time_text.s,
-         (int)prev->time_text.n, prev->time_text.s, prev->line);
     return -1;
   }
   fk_vec3 p;
@@ -438,25 +425,9 @@ static int parse_row(const parser *ps, const schema *sc, span hdrf[],
   } else {
     p = (fk_vec3){q[0], q[1], q[2]};
   }
-  if (i > 0) {
-    fk_vec3 o = t->p[i - 1];
-    int same = p.x == o.x && p.y == o.y && p.z == o.z;
-    /* At a pole every longitude is the same place. */
-    if (sc->format == FK_TRACK_GEODETIC && fabs(p.x) == 90 && p.x == o.x &&
-        p.z == o.z)
-      same = 1;
-    if (same) {
-      fail(ps, line, "repeated point: the same %s as line %ld (zero speed)",
-           sc->format == FK_TRACK_GEODETIC ? "lat, lon, h" : "position",
-           prev->line);
-      return -1;
-    }
-  }
   t->p[i] = p;
   if (sc->has_time) t->time[i] = v[0];
   t->line[i] = line;
-  prev->line = line;
-  prev->time_text = time_text;
   return 0;
 }
 
@@ -528,7 +499,6 @@ fk_status fk_track_table_parse(const char *text, size_t len, const char *name,
     fail(&ps, 0, "out of memory for %zu rows", cap);
     return FK_ENOMEM;
   }
-  previous prev = {0, {NULL, 0}};
   size_t n = 0;
   while (pos < end) {
     line++;
@@ -540,7 +510,7 @@ fk_status fk_track_table_parse(const char *text, size_t len, const char *name,
       pos = nl ? nl + 1 : end;
       continue;
     }
-    if (parse_row(&ps, sc, hdrf, sep, &pos, end, line, &t, n, &prev) != 0) {
+    if (parse_row(&ps, sc, hdrf, sep, &pos, end, line, &t, n) != 0) {
       table_clear(&t);
       return FK_EINVAL;
     }

@@ -100,8 +100,12 @@ def case_xyz(d):
         w = check_bars(f"xyz --smooth {smooth}", rows, KAPPA, TAU)
         if w and not w[0] < 1e-4 * KAPPA:
             fail(f"xyz --smooth {smooth}: curvature error {w[0]:.3g} not below 1e-4 kappa")
-        if rep["track"]["parameter"] != "chord_length" or rep["track"]["format"] != "xyz":
-            fail(f"xyz: report says {rep['track']}")
+        # Without time stamps the arc length: the chords of the points, or
+        # where the fit smoothed, the chords of the first fit's positions.
+        want = "fitted_chord_length" if rep["track"]["smoothed"] else "chord_length"
+        if rep["track"]["parameter"] != want or rep["track"]["format"] != "xyz" or \
+                rep["track"]["time_stamps"] != "no time stamps":
+            fail(f"xyz --smooth {smooth}: report says {rep['track']}")
         if "g_vertical" in rows[0]:
             fail("xyz without time or --speed: no rider arrays expected")
     # Non-uniform time stamps (spacing varying by up to +-40%, seed 7) and
@@ -243,8 +247,8 @@ BAD = [
     ("lat,lon,h\n91,0,0\n", ["--format", "geodetic"], "BAD.csv:2:"),
     ("x,y,z\n0,0,0\n1,1,1\n", [], "BAD.csv"),  # too few points
     ("a,b,c\n0,0,0\n", [], "BAD.csv:1:"),  # header
-    ("t,x,y,z\n" + "".join(f"{i if i != 5 else 3},{i},{i * i},{i ** 3}\n" for i in range(40)), [],
-     "BAD.csv:7:"),  # time goes back
+    ("t,x,y,z\n" + "".join(f"{i if i != 5 else 3},{i},{i * i},{i ** 3}\n" for i in range(40)),
+     ["--parameter", "time"], "BAD.csv:7: --parameter time: the time goes backwards"),  # time goes back
     ("x,y,z\n" + "".join(f"{i / 10},{(i / 10) ** 2},{(i / 10) ** 3}\n" for i in range(40)), [], ""),
 ]
 
@@ -264,15 +268,33 @@ def case_bad(d):
             fail(f"bad table {k}: exit {rc}, stderr {se!r}, want 1 and {needle!r}")
         if os.path.exists(out) and os.listdir(out):
             fail(f"bad table {k}: left {os.listdir(out)}")
-    # a repeated point
+    # a repeated point (line 42 repeats line 41): merged and reported, no
+    # longer refused (track_fixes.h); the same table without it gives the
+    # same curvature to the last digit
     src = os.path.join(d, "REP.csv")
+    rows = "".join(f"{i / 10},{(i / 10) ** 2},{(i / 10) ** 3}\n" for i in range(40))
     with open(src, "w") as f:
-        f.write("x,y,z\n" + "".join(f"{i},{i * i},{i ** 3}\n" for i in range(20)) + "19,361,6859\n")
-    rc, so, se = run("track", src, "-o", os.path.join(d, "rep"))
-    if rc != 1 or "REP.csv:22:" not in se or "repeated" not in se:
-        fail(f"repeated point: exit {rc}, {se!r}")
+        f.write("x,y,z\n" + rows + rows.splitlines()[-1] + "\n")
+    rc, so, se = run("track", src, "-o", os.path.join(d, "rep"), "--csv")
+    if rc != 0 or "1 repeated fix merged (first line 42, the same as line 41)" not in so:
+        fail(f"repeated point: exit {rc}, {so!r} {se!r}")
+    else:
+        with open(os.path.join(d, "rep", "REP.json")) as f:
+            tr = json.load(f)["track"]
+        if tr["points"] != 40 or tr["points_read"] != 41 or \
+                tr["fixes"]["repeated"] != {"count": 1, "first_line": 42, "ref_line": 41}:
+            fail(f"repeated point: report {tr}")
+        clean = os.path.join(d, "CLEAN.csv")
+        with open(clean, "w") as f:
+            f.write("x,y,z\n" + rows)
+        a, _ = track(clean)
+        with open(os.path.join(d, "rep", "REP.csv")) as f:
+            b = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+        if a is None or len(a) != len(b) or any(x["curvature"] != y["curvature"] for x, y in zip(a, b)):
+            fail("repeated point: the merged table differs from the table without the repeat")
     for args, needle in ((["--smooth", "wide"], "--smooth 'wide'"),
-                         (["--format", "gpx"], "--format 'gpx'"),
+                         (["--format", "kml"], "--format 'kml'"),
+                         (["--parameter", "speed"], "--parameter 'speed'"),
                          (["--origin", "95,0,0"], "latitude 95"),
                          (["--friction", "0.1"], "--friction needs --speed"),
                          (["--lift"], "--lift needs"),

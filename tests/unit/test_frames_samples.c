@@ -132,7 +132,7 @@ static stats check(const char *what, const track *k, const curve *c, const fk_fr
 static stats run(const char *what, const curve *c, size_t n, double jitter, double sigma,
                  int chord, int order, long hw, fk_sample_info *info) {
   track k = make(c, n, jitter, sigma, chord);
-  fk_sample_opts o = {order, hw};
+  fk_sample_opts o = {.order = order, .half_window = hw};
   fk_frames f;
   fk_status st = fk_frames_from_samples(k.t, k.p, n, &o, &f, info);
   CHECK(st == FK_OK);
@@ -199,7 +199,7 @@ static void test_noisy(void) {
   /* AUTO's bar is not larger than NONE's on noisy data: NONE leaves most
    * samples without a frame (kappa = 0 within its bar), AUTO none */
   track k = make(&HELIX, 4000, 0.3, 1e-4, 0);
-  fk_sample_opts o = {4, FK_SAMPLE_WINDOW_NONE};
+  fk_sample_opts o = {.order = 4, .half_window = FK_SAMPLE_WINDOW_NONE};
   fk_frames fn, fa;
   fk_status sn = fk_frames_from_samples(k.t, k.p, k.n, &o, &fn, NULL);
   o.half_window = FK_SAMPLE_WINDOW_AUTO;
@@ -246,7 +246,7 @@ static void test_heavy_noise(void) {
   const size_t n = 4000;
   for (int order = 4; order >= 2; order -= 2) {
     track k = make(&HELIX2, n, 0.0, sigma, 0);
-    fk_sample_opts o = {order, FK_SAMPLE_WINDOW_AUTO};
+    fk_sample_opts o = {.order = order, .half_window = FK_SAMPLE_WINDOW_AUTO};
     fk_sample_info info;
     fk_frames f;
     CHECK(fk_frames_from_samples(k.t, k.p, n, &o, &f, &info) == FK_OK);
@@ -310,7 +310,7 @@ static void test_order_auto(void) {
     k.p[i] = helix(k.u[i]);
   }
   const curve c = {"helix 3 turns", 0, 6 * FK_PI, helix, helix_truth};
-  fk_sample_opts o = {FK_SAMPLE_ORDER_AUTO, FK_SAMPLE_WINDOW_AUTO};
+  fk_sample_opts o = {.order = FK_SAMPLE_ORDER_AUTO, .half_window = FK_SAMPLE_WINDOW_AUTO};
   fk_sample_info info;
   fk_frames f;
   CHECK(fk_frames_from_samples(k.t, k.p, n, &o, &f, &info) == FK_OK);
@@ -358,7 +358,7 @@ static void test_order_auto(void) {
 
 static void test_bad_input(void) {
   track k = make(&HELIX, 100, 0.0, 0.0, 0);
-  fk_sample_opts o = {8, FK_SAMPLE_WINDOW_NONE};
+  fk_sample_opts o = {.order = 8, .half_window = FK_SAMPLE_WINDOW_NONE};
   fk_sample_info info;
   fk_frames f;
   const size_t need = fk_sample_min_points(&o);
@@ -366,11 +366,11 @@ static void test_bad_input(void) {
   CHECK(info.bad_index == need - 1 && f.t == NULL);
   CHECK(fk_frames_from_samples(k.t, k.p, need, &o, &f, &info) == FK_OK);
   fk_frames_free(&f);
-  fk_sample_opts bad = {3, FK_SAMPLE_WINDOW_NONE};
+  fk_sample_opts bad = {.order = 3, .half_window = FK_SAMPLE_WINDOW_NONE};
   CHECK(fk_frames_from_samples(k.t, k.p, 100, &bad, &f, &info) == FK_EINVAL);
-  bad = (fk_sample_opts){8, 2}; /* below k_min = 6 */
+  bad = (fk_sample_opts){.order = 8, .half_window = 2}; /* below k_min = 6 */
   CHECK(fk_frames_from_samples(k.t, k.p, 100, &bad, &f, &info) == FK_EINVAL);
-  bad = (fk_sample_opts){8, 50}; /* 101 nodes > 100 samples */
+  bad = (fk_sample_opts){.order = 8, .half_window = 50}; /* 101 nodes > 100 samples */
   CHECK(fk_frames_from_samples(k.t, k.p, 100, &bad, &f, &info) == FK_EINVAL);
   const double t37 = k.t[37];
   k.t[37] = k.t[36]; /* repeated */
@@ -403,7 +403,7 @@ static void test_bad_input(void) {
  * >= 20000), and from the _into variant. */
 static void test_threads(void) {
   track k = make(&HELIX_LONG, 50000, 0.3, 0.0, 0);
-  fk_sample_opts o = {8, FK_SAMPLE_WINDOW_NONE};
+  fk_sample_opts o = {.order = 8, .half_window = FK_SAMPLE_WINDOW_NONE};
   fk_frames a, b;
   setenv("FRENETKIT_THREADS", "1", 1);
   CHECK(fk_frames_from_samples(k.t, k.p, k.n, &o, &a, NULL) == FK_OK);

@@ -178,7 +178,7 @@ static void test_sizes(void) {
   for (int order = 2; order <= 8; order += 2) {
     const long kmin = (order + 4) / 2;
     CHECK(fk_sample_min_half_window(order) == kmin);
-    fk_sample_opts o = {order, FK_SAMPLE_WINDOW_NONE};
+    fk_sample_opts o = {.order = order, .half_window = FK_SAMPLE_WINDOW_NONE};
     CHECK(fk_sample_min_points(&o) == (size_t)(2 * kmin + 1 + 15));
     o.half_window = FK_SAMPLE_WINDOW_AUTO;
     CHECK(fk_sample_min_points(&o) == (size_t)(2 * kmin + 1 + 15));
@@ -187,7 +187,7 @@ static void test_sizes(void) {
     o.half_window = kmin - 1; /* too narrow for the estimate */
     CHECK(fk_sample_min_points(&o) == 0);
   }
-  fk_sample_opts bad = {5, FK_SAMPLE_WINDOW_NONE};
+  fk_sample_opts bad = {.order = 5, .half_window = FK_SAMPLE_WINDOW_NONE};
   CHECK(fk_sample_min_points(&bad) == 0);
   CHECK(fk_sample_min_half_window(3) == -1);
   double t[4] = {0, 1, 1, 2}, w[4];

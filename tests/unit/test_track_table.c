@@ -173,13 +173,16 @@ static void test_nl2_errors(void) {
   snprintf(text, sizeof text, "%s1,0,0,0,0,0,-1,-1,0,0,0,1\n", nl2_hdr);
   expect_error(text, FK_TRACK_AUTO, 1,
                "t.csv:2: 12 fields, expected 13 (the header's columns)");
-  /* A repeated position with a different frame is still zero speed. */
+  /* A repeated position with a different frame is returned as read
+   * (track_fixes.h merges it). */
   snprintf(text, sizeof text,
            "%s1,5,6,7,0,0,-1,-1,0,0,0,1,0\n2,5,6,7,1,0,0,0,0,-1,0,1,0\n",
            nl2_hdr);
-  expect_error(text, FK_TRACK_AUTO, 1,
-               "t.csv:3: repeated point: the same position as line 2 (zero "
-               "speed)");
+  fk_track_table t;
+  CHECK(parse(text, FK_TRACK_AUTO, 2, &t) == FK_OK);
+  CHECK(t.n == 2 && vec_eq(t.p[0], 5, -7, 6) && vec_eq(t.p[1], 5, -7, 6));
+  CHECK(vec_eq(t.front[1], 1, 0, 0) && t.line[1] == 3);
+  fk_track_table_free(&t);
 }
 
 static void test_detection_and_header_errors(void) {
@@ -244,37 +247,39 @@ static void test_row_errors(void) {
   fk_track_table_free(&t);
 }
 
-static void test_order_errors(void) {
-  /* Equal times, with a comment between: both lines named. */
-  expect_error("t,x,y,z\n0,0,0,0\n1.5,1,0,0\n# pause\n1.50,2,0,0\n",
-               FK_TRACK_AUTO, 1,
-               "t.csv:5: time '1.50' is not after '1.5' on line 3: time must "
-               "increase strictly");
-  expect_error("time,lat,lon,h\n2,1,2,3\n1,1,2,4\n", FK_TRACK_AUTO, 1,
-               "t.csv:3: time '1' is not after '2' on line 2: time must "
-               "increase strictly");
-  expect_error("x,y,z\n0,0,0\n1,2,3\n\n1,2,3\n", FK_TRACK_AUTO, 1,
-               "t.csv:5: repeated point: the same position as line 3 (zero "
-               "speed)");
-  /* -0 and 0 are the same coordinate. */
-  expect_error("x,y,z\n0,1,2\n-0,1,2\n", FK_TRACK_AUTO, 1,
-               "t.csv:3: repeated point: the same position as line 2 (zero "
-               "speed)");
-  expect_error("lat,lon,h\n10,20,30\n10,20,30\n", FK_TRACK_AUTO, 1,
-               "t.csv:3: repeated point: the same lat, lon, h as line 2 (zero "
-               "speed)");
-  /* At a pole every longitude is one place. */
-  expect_error("lat,lon,h\n90,0,5\n90,45,5\n", FK_TRACK_AUTO, 1,
-               "t.csv:3: repeated point: the same lat, lon, h as line 2 (zero "
-               "speed)");
-  /* A point may come back later (closed tracks): only neighbours count. */
+/* Equal and backward times and repeated points are not the parser's
+ * business (track_table.h, "Not checked here"): they come back as read, in
+ * file order, every other check unchanged. */
+static void test_order_kept(void) {
   fk_track_table t;
+  /* Equal times, with a comment between: both rows, lines as in the file. */
+  CHECK(parse("t,x,y,z\n0,0,0,0\n1.5,1,0,0\n# pause\n1.50,2,0,0\n",
+              FK_TRACK_AUTO, 1, &t) == FK_OK);
+  CHECK(t.n == 3 && t.time[1] == 1.5 && t.time[2] == 1.5);
+  CHECK(t.line[1] == 3 && t.line[2] == 5 && vec_eq(t.p[2], 2, 0, 0));
+  fk_track_table_free(&t);
+  /* Time going back. */
+  CHECK(parse("time,lat,lon,h\n2,1,2,3\n1,1,2,4\n", FK_TRACK_AUTO, 1, &t) ==
+        FK_OK);
+  CHECK(t.n == 2 && t.time[0] == 2 && t.time[1] == 1);
+  fk_track_table_free(&t);
+  /* Repeated points: xyz, -0 and 0, geodetic, a pole, with times. */
+  const char *repeats[] = {"x,y,z\n0,0,0\n1,2,3\n\n1,2,3\n",
+                           "x,y,z\n0,1,2\n-0,1,2\n",
+                           "lat,lon,h\n10,20,30\n10,20,30\n",
+                           "lat,lon,h\n90,0,5\n90,45,5\n",
+                           "t,x,y,z\n0,1,1,1\n1,1,1,1\n"};
+  const size_t nrows[] = {3, 2, 2, 2, 2};
+  for (int k = 0; k < 5; k++) {
+    CHECK(parse(repeats[k], FK_TRACK_AUTO, 1, &t) == FK_OK);
+    CHECK(t.n == nrows[k]);
+    fk_track_table_free(&t);
+  }
   CHECK(parse("x,y,z\n0,0,0\n1,0,0\n0,0,0\n", FK_TRACK_AUTO, 3, &t) == FK_OK);
   fk_track_table_free(&t);
-  /* Times that increase with the same position are still repeated. */
-  expect_error("t,x,y,z\n0,1,1,1\n1,1,1,1\n", FK_TRACK_AUTO, 1,
-               "t.csv:3: repeated point: the same position as line 2 (zero "
-               "speed)");
+  /* The other checks still hold on such rows. */
+  expect_error("t,x,y,z\n1,0,0,0\n0,0,0,0\n0,0,x,0\n", FK_TRACK_AUTO, 1,
+               "t.csv:4: field 3 (y) 'x' is not a number");
 }
 
 static void test_counts(void) {
@@ -421,15 +426,13 @@ static void test_files(void) {
   fp = fopen(path, "wb");
   CHECK(fp != NULL);
   if (fp) {
-    fputs("t,x,y,z\n0,0,0,0\n0,1,0,0\n", fp);
+    fputs("t,x,y,z\n0,0,0,0\n0,1,,0\n", fp);
     fclose(fp);
   }
   CHECK(fk_track_table_read(path, FK_TRACK_AUTO, 2, &t, err, sizeof err) ==
         FK_EINVAL);
   char want[600];
-  snprintf(want, sizeof want,
-           "%s:3: time '0' is not after '0' on line 2: time must increase "
-           "strictly", path);
+  snprintf(want, sizeof want, "%s:3: field 3 (y) is empty", path);
   CHECK(strcmp(err, want) == 0);
   unlink(path);
 
@@ -512,13 +515,12 @@ static void test_iso_times(void) {
                "t.csv:2: field 2 (x) '2024-05-01T12:00:00Z' is not a number");
   expect_error("x,y,z\n2024-05-01T12:00:00Z,0,0\n", FK_TRACK_AUTO, 1,
                "t.csv:2: field 1 (x) '2024-05-01T12:00:00Z' is not a number");
-  /* The order check compares instants: 13:00+01:00 is 12:00Z. */
-  expect_error("t,x,y,z\n2024-05-01T12:00:00Z,0,0,0\n"
-               "2024-05-01T13:00:00+01:00,1,0,0\n",
-               FK_TRACK_AUTO, 1,
-               "t.csv:3: time '2024-05-01T13:00:00+01:00' is not after "
-               "'2024-05-01T12:00:00Z' on line 2: time must increase "
-               "strictly");
+  /* Instants, not texts: 13:00+01:00 is 12:00Z, the same time. */
+  CHECK(parse("t,x,y,z\n2024-05-01T12:00:00Z,0,0,0\n"
+              "2024-05-01T13:00:00+01:00,1,0,0\n",
+              FK_TRACK_AUTO, 1, &t) == FK_OK);
+  CHECK(t.n == 2 && t.time[0] == t.time[1] && t.time[0] == 1714564800.0);
+  fk_track_table_free(&t);
 }
 
 int main(void) {
@@ -528,7 +530,7 @@ int main(void) {
   test_nl2_errors();
   test_detection_and_header_errors();
   test_row_errors();
-  test_order_errors();
+  test_order_kept();
   test_counts();
   test_text_forms();
   test_numbers_round_like_strtod();
