@@ -232,8 +232,10 @@ int fk_vtk_poly_set_scalars(fk_vtk_poly *p, const char *name);
  * power loss.
  *
  * Checks before writing (FK_VTK_EINVAL, nothing created): p and path are not
- * NULL, path is not empty, points exist, every cell array obeys the rules of
+ * NULL, path is not empty, every cell array obeys the rules of
  * fk_vtk_poly_cells (the message names the kind and the first bad index).
+ * A poly without points (so without arrays or cells) is written as an
+ * empty polydata, NumberOfPoints 0.
  * Errors: FK_VTK_EIO if the temporary cannot be created (missing folder,
  * permissions), written (disk full) or renamed (e.g. path is a directory);
  * FK_VTK_ENOMEM; FK_VTK_EVTK for other VTK failures. The message names path,

@@ -79,7 +79,7 @@ int fk_analysis_begin(fk_analysis *a, size_t n) {
 }
 
 int fk_analysis_add_rmf(fk_analysis *a) {
-  return fk_add_rmf_arrays(a->poly, &a->frames, &a->rmf, &a->rmf_normal);
+  return fk_add_rmf_arrays(a->poly, &a->frames, &a->rmf, &a->rmf_normal, &a->rmf_binormal);
 }
 
 void fk_analysis_free(fk_analysis *a) {
@@ -150,8 +150,17 @@ int fk_analysis_write(fk_analysis *a, const fk_output_options *out,
   }
   fk_progress_stage(&a->progress, "writing", 0.3);
   double radius = o->tube_radius > 0 ? o->tube_radius : default_radius(f);
-  if (fk_frames_write_tube(f, radius, (int)o->tube_sides, tube_tmp, out->compression, err,
-                           sizeof err)) {
+  /* A track with no Frenet frame anywhere (a straight road; noise that
+   * hides every turn) is swept with its rotation-minimising frame, which
+   * every sample with a tangent has. */
+  fk_frames rmf_view = *f;
+  if (f->degenerate_count == f->n && a->rmf_normal && a->rmf_binormal) {
+    rmf_view.N = (fk_vec3 *)a->rmf_normal;
+    rmf_view.B = (fk_vec3 *)a->rmf_binormal;
+    rmf_view.degenerate = NULL;
+  }
+  if (fk_frames_write_tube(&rmf_view, radius, (int)o->tube_sides, tube_tmp, out->compression,
+                           err, sizeof err)) {
     fk_outset_error(&set, err);
     goto done;
   }

@@ -50,7 +50,7 @@ typedef struct fk_analysis {
   fk_vtk_poly *poly;          /* the curve's polydata: add arrays to it */
   fk_frames frames;           /* a view into poly's buffers */
   fk_rmf_summary rmf;
-  const fk_vec3 *rmf_normal;  /* after fk_analysis_add_rmf; in poly */
+  const fk_vec3 *rmf_normal, *rmf_binormal; /* after fk_analysis_add_rmf; in poly */
   fk_report report;           /* the caller sets curve, params, t0, t1, sections */
   fk_progress progress;       /* a bar on a terminal for large n (progress.h) */
 } fk_analysis;

@@ -401,7 +401,10 @@ static int fit(track_curve *c, size_t min_points) {
       st = fk_frames_from_samples_into(t2, tab->p, &c->smooth, &c->a.frames, &c->info);
     }
   }
-  if (st == FK_OK) {
+  /* No sample with a frame (a straight road, or noise that hides every
+   * turn) is not a refusal: the tangents, speeds, stops and bars are still
+   * what the data say, and the report says that no curvature is resolved. */
+  if (st == FK_OK || st == FK_EDEGENERATE) {
     rc = 0;
     goto done;
   }
@@ -512,6 +515,12 @@ static void track_summary(FILE *f, const void *ctx) {
           param_words(c->parameter), 2 * c->info.half_window + 1,
           c->info.smoothed ? " (least squares)" : "", c->info.noise.x, c->info.noise.y,
           c->info.noise.z);
+  if (c->a.frames.degenerate_count == c->a.frames.n)
+    fputs("  frames          none: the curvature is zero within its bar at every sample (a\n"
+          "                  straight track, or noise that hides every turn); the tangents,\n"
+          "                  speeds and what follows from them are still given, the rotation\n"
+          "                  files are empty and the tube follows the rotation-minimising frame\n",
+          f);
   const fk_vec3 q = c->quantum, hq = c->smooth.half_quantum;
   if (q.x > 0 || q.y > 0 || q.z > 0)
     fprintf(f, "  rounding        printed to (%.3g, %.3g, %.3g): each coordinate within +-(%.3g, "

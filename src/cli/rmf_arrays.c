@@ -14,7 +14,7 @@
 #define TANGENT_CLOSED 1e-7
 
 int fk_add_rmf_arrays(fk_vtk_poly *poly, const fk_frames *f, fk_rmf_summary *out,
-                      const fk_vec3 **normal) {
+                      const fk_vec3 **normal, const fk_vec3 **binormal) {
   const size_t n = f->n;
   double *r = fk_vtk_poly_array_f64(poly, "rmf_normal", 3);
   double *s = r ? fk_vtk_poly_array_f64(poly, "rmf_binormal", 3) : NULL;
@@ -26,10 +26,14 @@ int fk_add_rmf_arrays(fk_vtk_poly *poly, const fk_frames *f, fk_rmf_summary *out
   }
   size_t first = 0;
   while (first < n && f->degenerate[first]) first++;
-  /* r0: the first regular Frenet normal; analyze refuses a curve with none */
-  fk_vec3 r0 = first < n ? f->N[first] : (fk_vec3){0, 0, 1};
+  /* r0: the first regular Frenet normal; without one (a track), the
+   * vertical, unless the first tangent is nearly vertical itself */
+  size_t tan0 = 0;
+  while (tan0 + 1 < n && fk_vec3_norm(f->T[tan0]) == 0) tan0++;
+  const fk_vec3 up = {0, 0, 1}, east = {1, 0, 0};
+  fk_vec3 r0 = first < n ? f->N[first] : fabs(f->T[tan0].z) < 0.9 ? up : east;
   fk_vec3 *R = (fk_vec3 *)r, *S = (fk_vec3 *)s;
-  if (fk_rmf_compute(f->point, f->T, n, first < n ? r0 : (fk_vec3){1, 0, 0}, R, S) != FK_OK) {
+  if (fk_rmf_compute(f->point, f->T, n, r0, R, S) != FK_OK) {
     fk_cli_error("the rotation-minimising frame cannot be computed");
     return -1;
   }
@@ -55,6 +59,7 @@ int fk_add_rmf_arrays(fk_vtk_poly *poly, const fk_frames *f, fk_rmf_summary *out
   out->closed = fk_vec3_norm(f->T[0]) > 0.5 && fk_vec3_norm(f->T[n - 1]) > 0.5 &&
                 fk_vec3_dist(f->T[0], f->T[n - 1]) <= TANGENT_CLOSED;
   if (normal) *normal = R;
+  if (binormal) *binormal = S;
   out->holonomy = out->closed ? fk_rmf_holonomy(f->T[0], R[0], f->T[n - 1], R[n - 1]) : NAN;
   return 0;
 }

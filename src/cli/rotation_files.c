@@ -8,6 +8,18 @@
 #include "frenetkit/rotation_vtp.h"
 #include "frenetkit/so3.h"
 
+/* An empty polydata (no points, no cells) at path. */
+static int write_empty(const char *path, fk_vtk_compression c, char *err, size_t errlen) {
+  fk_vtk_poly *p = fk_vtk_poly_create();
+  if (!p || fk_vtk_poly_write(p, path, c, 0) != FK_VTK_OK) {
+    snprintf(err, errlen, "%s: %s", path, p ? fk_vtk_poly_error(p) : "out of memory");
+    fk_vtk_poly_free(p);
+    return -1;
+  }
+  fk_vtk_poly_free(p);
+  return 0;
+}
+
 int fk_write_rotation_files(fk_outset *o, const char *dir, const char *base,
                             const fk_quat *q, const double *t, size_t n,
                             fk_vtk_compression c) {
@@ -29,6 +41,17 @@ int fk_write_rotation_files(fk_outset *o, const char *dir, const char *base,
     }
   int bad = !x || !tx;
   if (bad) snprintf(err, sizeof err, "out of memory");
+  if (!bad && m == 0) { /* no rotation anywhere: empty files, the sphere as always */
+    free(x);
+    free(tx);
+    for (int k = 0; k < 5; k++)
+      if (k == 2 ? fk_rotation_write_sphere(FK_PI, tmp[2], c, err, sizeof err) != FK_VTK_OK
+                 : write_empty(tmp[k], c, err, sizeof err) != 0) {
+        fk_outset_error(o, err);
+        return -1;
+      }
+    return 0;
+  }
   bad = bad || fk_rotation_write_columns(q, t, n, tmp[0], c, err, sizeof err) ||
         fk_rotation_write_ball(x, tx, m, tmp[1], c, err, sizeof err) ||
         fk_rotation_write_sphere(FK_PI, tmp[2], c, err, sizeof err) ||

@@ -790,8 +790,15 @@ fk_vtk_status fk_vtk_poly_write(const fk_vtk_poly *p, const char *path, fk_vtk_c
             return set_status(p, FK_VTK_EINVAL,
                               where + "compression level " + std::to_string(level) +
                                   " is out of range (1..9, or <= 0 for the default)");
-        if (p->npoints == 0)
-            return set_status(p, FK_VTK_EINVAL, where + "no points allocated");
+        // No points (then no arrays, which need points first, and no cells,
+        // whose indices check_cells holds below 0 points) is an empty
+        // polydata: a rotation curve without any rotation (rotation_files.h).
+        // It still gets its (empty) Points element, which readers expect.
+        if (p->npoints == 0 && !p->pd->GetPoints()) {
+            vtkNew<vtkPoints> none;
+            none->SetDataType(VTK_DOUBLE);
+            p->pd->SetPoints(none);
+        }
         for (int k = 0; k < 4; ++k) {
             std::string why;
             if (!check_cells(p, k, why))

@@ -170,7 +170,7 @@ def main(argv=None):
     print(f"    (the README's literal claim, every claiming sample inside its bar: "
           f"{'holds' if lit else 'does not hold'})")
 
-    if args.bars_only:
+    if a.bars_only:
         print(f"test_track_gps: {failures} failure(s) (--bars-only: (b), (c) not run)")
         return failures
     # (b), (c): 1 m noise, each rate

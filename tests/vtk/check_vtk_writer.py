@@ -148,8 +148,11 @@ def main():
     # directory that stood at the target path is still a directory.
     left = [f for f in os.listdir(d) if ".tmp." in f]
     check(not left, f"no temporaries left behind: {left}")
-    for f in ("bad_cells.vtp", "nopoints.vtp", "lvl.vtp", "cmp.vtp", "null.vtp"):
+    for f in ("bad_cells.vtp", "lvl.vtp", "cmp.vtp", "null.vtp"):
         check(not os.path.exists(os.path.join(d, f)), f"{f} was not created")
+    empty = read(os.path.join(d, "nopoints.vtp"))
+    check(empty.GetNumberOfPoints() == 0 and empty.GetNumberOfCells() == 0,
+          "a poly without points: an empty polydata VTK reads")
     check(os.path.isdir(os.path.join(d, "isdir.vtp")), "isdir.vtp is still a directory")
 
     # The peer: VTK's tube filter (6 sides, sliding normals) on 50 points,

@@ -252,9 +252,9 @@ static void test_argument_errors(void)
     CHECK(fk_vtk_poly_array_f64(p, "a", 1) == NULL);
     CHECK(fk_vtk_poly_status(p) == FK_VTK_EINVAL);
     CHECK(strstr(fk_vtk_poly_error(p), "points first") != NULL);
-    /* writing without points */
-    CHECK(fk_vtk_poly_write(p, out("nopoints.vtp"), FK_VTK_NONE, 0) == FK_VTK_EINVAL);
-    CHECK(!exists(out("nopoints.vtp")));
+    /* without points: an empty polydata */
+    CHECK(fk_vtk_poly_write(p, out("nopoints.vtp"), FK_VTK_NONE, 0) == FK_VTK_OK);
+    CHECK(exists(out("nopoints.vtp")));
     /* n == 0 and an n whose 3n overflows */
     CHECK(fk_vtk_poly_points(p, 0) == NULL && fk_vtk_poly_status(p) == FK_VTK_EINVAL);
     CHECK(fk_vtk_poly_points(p, SIZE_MAX / 2) == NULL && fk_vtk_poly_status(p) == FK_VTK_EINVAL);
