@@ -71,6 +71,9 @@ pictures: build
 	$(BUILD)/frenetkit surface figure_23_1 -o $(BUILD)/pictures >/dev/null
 	$(BUILD)/frenetkit surface figure_23_9 -o $(BUILD)/pictures >/dev/null
 	$(BUILD)/frenetkit analyze coaster --speed 3 --lift -o $(BUILD)/pictures >/dev/null
+	/usr/bin/python3 tests/gps/gps_synth.py turns --seed 7 --rate 5 --noise 0.5 \
+	  --out $(BUILD)/pictures --name drive >/dev/null
+	$(BUILD)/frenetkit track $(BUILD)/pictures/drive.gpx -o $(BUILD)/pictures >/dev/null
 	$(PVBATCH) docs/render_pictures.py $(BUILD)/pictures docs
 
 install: build

@@ -14,6 +14,7 @@ DOCS_DIR receives (all on a white background, small PNGs):
   figure_23_6_columns.png   the same homotopy by the columns gamma(t) e1, e2
   figure_23_1.png, figure_23_9.png  the ruled surfaces x(u, v) = gamma(u) beta(v)
   coaster.png               the sample coaster's tube coloured by g_vertical
+  drive.png                 a synthetic GPS log from above, resolved curvature in colour
 A missing input file stops the script with its name (exit status 1).
 """
 import os
@@ -298,6 +299,16 @@ def ruled_surface(out_dir, docs_dir, name, direction, up=(0, 0, 1), zoom=1.0):
     save(view, os.path.join(docs_dir, name + ".png"))
 
 
+def top_bar(view, array, title, y, length, fmt="%-#6.3g"):
+    """A horizontal scalar bar at the top left, y up from the bottom."""
+    bar = scalar_bar(view, array, title, fmt=fmt)
+    bar.WindowLocation = "Any Location"
+    bar.Orientation = "Horizontal"
+    bar.Position = [0.04, y]
+    bar.ScalarBarLength = length
+    bar.ScalarBarThickness = 10
+
+
 def coaster(out_dir, docs_dir, size=(480, 260)):
     """The sample coaster (--speed 3 --lift): a tube swept with the rider's
     up (the Frenet N is 0 on straight track) coloured by g_vertical."""
@@ -311,15 +322,35 @@ def coaster(out_dir, docs_dir, size=(480, 260)):
     lut.ApplyPreset("Turbo", True)
     d.RescaleTransferFunctionToDataRange(True, False)
     d.Specular = 0.3
-    bar = scalar_bar(view, "g_vertical", "g vertical (g)", fmt="%-#4.2f")
-    bar.WindowLocation = "Any Location"
-    bar.Orientation = "Horizontal"
-    bar.Position = [0.04, 0.78]
-    bar.ScalarBarLength = 0.42
-    bar.ScalarBarThickness = 10
+    top_bar(view, "g_vertical", "g vertical (g)", 0.78, 0.42, fmt="%-#4.2f")
     view.CameraParallelProjection = 1
     camera(view, (-1.1, -1, 0.5), zoom=2.3)
     save(view, os.path.join(docs_dir, "coaster.png"), size)
+
+
+def drive(out_dir, docs_dir, size=(480, 300)):
+    """A synthetic GPS log (tests/gps/gps_synth.py turns, 5 Hz, 0.5 m noise)
+    seen from above: the whole track grey, the samples whose curvature is
+    resolved (not degenerate) coloured by it."""
+    view = new_view(size)
+    # swept with the road's up (rider_up; the Frenet N is 0 where unresolved)
+    track = ps.Calculator(Input=reader(out_dir, "drive"), ResultArrayName="road_up",
+                          Function="rider_up", ResultNormals=1)
+    # the curvature where resolved, -1 (below the range: grey) where degenerate
+    shown = ps.Calculator(Input=track, ResultArrayName="resolved",
+                          Function="curvature*(1-degenerate)-degenerate")
+    d = ps.Show(tubes(shown, 8.0, 12), view)
+    ps.ColorBy(d, ("POINTS", "resolved"))
+    lut = ps.GetColorTransferFunction("resolved")
+    lut.ApplyPreset("Turbo", True)
+    lut.RescaleTransferFunction(0.0, shown.PointData["resolved"].GetRange()[1])
+    lut.UseBelowRangeColor = 1
+    lut.BelowRangeColor = GREY
+    d.Specular = 0.2
+    top_bar(view, "resolved", "curvature (1/m) where resolved; grey: not", 0.82, 0.5)
+    view.CameraParallelProjection = 1
+    camera(view, (0, 0, 1), up=(0, 1, 0), zoom=1.1)
+    save(view, os.path.join(docs_dir, "drive.png"), size)
 
 
 CAM_23_1 = ((1, -2, 1.5), 1.15)  # the camera's direction and zoom
@@ -334,6 +365,7 @@ PICTURES = {
     "figure_23_1": lambda o, d: ruled_surface(o, d, "figure_23_1", CAM_23_1[0], zoom=CAM_23_1[1]),
     "figure_23_9": lambda o, d: ruled_surface(o, d, "figure_23_9", CAM_23_9[0], zoom=CAM_23_9[1]),
     "coaster": coaster,
+    "drive": drive,
 }
 
 

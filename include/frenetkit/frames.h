@@ -116,6 +116,14 @@ typedef struct fk_frames {
                                 and frame_error are then +infinity */
   double *half_span; /* the jet's h: the step (curves), or the half-span of
                         the sample's window in parameter units (tracks) */
+  fk_vec3 *curvature_vector; /* kappa N = dT/ds, (alpha' x alpha'') x alpha' /
+                        |alpha'|^4, wherever T exists (0 where it does not),
+                        also at degenerate samples: there its direction is
+                        noise and its length within curvature_error of the
+                        truth (frenet.h's bar bounds |d(alpha' x alpha'')|),
+                        which is what a rider's normal acceleration v^2
+                        kappa N needs on a measured track. NULL: not kept
+                        (callers' own arrays, fk_frames_compute_into) */
   /* summary */
   size_t degenerate_count, unverified_count;
   double so3_residual_max; /* max over regular samples of fk_so3_residual */
@@ -168,9 +176,37 @@ fk_status fk_frames_compute_into(fk_alpha_fn alpha, const void *ctx, double t0,
  * quantised and noisy: tests/unit/test_frames_samples.c, README).
  * Threads as fk_frames_compute (chunks of whole 64-sample blocks): the
  * result does not depend on their number.
+ * Closed tracks (o->closed = 1, o->period = P): the samples are one period
+ * of a closed curve, alpha(t + P) = alpha(t), sample n standing at t[0] + P
+ * at p[0]. Every sample's window is centred: the fit runs on the periodic
+ * extension (the last m samples moved to t - P before the first, the
+ * first m to t + P after the last, more than once round if m exceeds n;
+ * m the widest half window any candidate takes, (n - 1) / 2 for AUTO, so
+ * that no window holds a sample twice: a window is at most the n samples
+ * of one period, as on an open track; before the first sample m is
+ * rounded up to a multiple of 64, keeping the blocks and the threads'
+ * independence), the noise pooled over its blocks of 64; out keeps the n
+ * samples' results. There are no ends: no one-sided window, the first and
+ * last samples bounded like any other (tests/unit/test_frames_closed.c:
+ * Viviani's curve and the trefoil, clean and noisy, every sample within
+ * its bar, the ends no worse than the rest and 2.9 to 150 times better than
+ * an open fit's; the same values, within the bars, whichever sample
+ * comes first). The arclength is integrated over the n samples, from
+ * s(t[0]) = 0. To close the polyline, end the track with its first sample
+ * again: t[n-1] = t[0] + P exactly (P = t[n-1] - t[0]) and p[n-1] = p[0];
+ * that sample is then not fitted but gets sample 0's results (position,
+ * frame, curvature, torsion, bars), with its quaternion continuing the lift
+ * (+-q_0: whether the lift closes is the loop's homotopy class, section
+ * 23.5) and the arclength there the loop's length, so that the closure
+ * (checks.h) is exact and the RMF's holonomy (rmf.h) is defined; the
+ * other n - 1 samples must be at least fk_sample_min_points(o). Open
+ * tracks (o->closed = 0) ignore o->period.
  * Returns FK_OK, or: FK_EINVAL (o invalid, n < fk_sample_min_points(o) or
  * n > FK_FRAMES_MAX_SAMPLES, t not strictly increasing: info->bad_index is
- * the first i with t[i] <= t[i-1], or n for the options/count),
+ * the first i with t[i] <= t[i-1], or n for the options/count; closed not
+ * 0 or 1; closed with a period not finite and positive, or P < t[n-1] -
+ * t[0], or a gap P - (t[n-1] - t[0]) lost in the rounding of t: bad_index
+ * n; P = t[n-1] - t[0] with p[n-1] != p[0]: bad_index n - 1),
  * FK_ENONFINITE (t[i] or p[i] NaN or infinite: info->bad_index = i; the
  * first fault in index order wins), FK_ENOMEM, FK_EDEGENERATE (no sample
  * has a frame, e.g. a straight track: the frames are still filled in).

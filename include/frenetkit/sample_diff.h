@@ -126,8 +126,10 @@
  * bound alone would be a tight wrong bar). The candidate
  * with the smallest fk_sample_score wins: the relative bar of the
  * curvature plus that of the torsion (capped at 1), a finite rank for
- * samples without a frame, so noisy stretches widen the window until the
- * curvature is resolved and clean ones keep the narrow windows. The search
+ * samples without a frame (the relative curvature bar capped at 4, plus 4
+ * times the relative speed bar: where the curvature is hopeless, on a
+ * straight, the speed decides), so noisy stretches widen the window until
+ * the curvature is resolved and clean ones keep the narrow windows. The search
  * stops 3 candidates past the best (8 while none has a frame), prunes a
  * candidate whose score against its next neighbour alone cannot win, and
  * starts 2 candidates below the previous sample's choice except at every
@@ -194,6 +196,16 @@ typedef struct fk_sample_opts {
                            noise: its errors are alike over many samples, so
                            each fit's noise is also bounded by half_quantum
                            ||w||_1, whichever is larger (Bound, below). */
+  int closed;    /* 0: an open track (the windows shift inwards at its ends);
+                    1: one period of a closed curve, alpha(t + period) =
+                    alpha(t): every window is centred, wrapping around the
+                    ends (fk_frames_from_samples in frames.h) */
+  double period; /* closed = 1: the parameter's period P, finite, with
+                    t[0] + P where sample n would be (at p[0]): P >
+                    t[n-1] - t[0], or P = t[n-1] - t[0] exactly when the
+                    last sample repeats the first (p[n-1] = p[0]) to close
+                    the polyline. Units of t (time, or the loop's length
+                    for a chord-length parameter). Ignored when open. */
 } fk_sample_opts;
 
 typedef struct fk_sample_info {

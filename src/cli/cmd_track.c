@@ -17,9 +17,12 @@
  * chords of the first fit's positions, see fit() below), parameter_asked,
  * time_stamps (track_fixes.h's time state in words), half_window,
  * smoothed, noise, origin (geodetic), gpx {version, segment, segments,
- * kind, track, trkseg, name} (GPX), and fixes {repeated, stationary,
+ * kind, track, trkseg, name} (GPX), fixes {repeated, stationary,
  * same_time, no_height, time_missing, time_backwards: {count, first_line,
- * ref_line}, flat, time_equal}. */
+ * ref_line}, flat, time_equal}, and the loop (see close_track below):
+ * closed, closed_by ("option", "auto" or null), last_repeats_first,
+ * ends_apart, ends_noise_bound, median_chord (metres) and period (units of
+ * the parameter; null when open). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -41,7 +44,8 @@
 static const char help_head[] =
     "usage: frenetkit track FILE [--format auto|xyz|geodetic|nl2|gpx] [--origin LAT,LON,H]\n"
     "                       [--parameter auto|time|arclength] [--smooth auto|none|K]\n"
-    "                       [--order K] [--speed V0 ...] [-o DIR] [--name BASE] [--csv] [...]\n"
+    "                       [--order K] [--closed | --open] [--speed V0 ...] [-o DIR]\n"
+    "                       [--name BASE] [--csv] [...]\n"
     "\n"
     "Reads a track, a table of points or a GPX file, differentiates the samples\n"
     "(non-uniform differences, or least-squares fits for noisy data, with error\n"
@@ -73,7 +77,13 @@ static const char help_head[] =
     "                    (the noise is in the points' chords, not the fitted curve's)\n"
     "  --smooth S        auto (default: a window chosen from the data), none (the\n"
     "                    fewest samples the order needs: clean data), or K samples\n"
-    "                    each side (a least-squares fit)\n";
+    "                    each side (a least-squares fit)\n"
+    "  --closed          a closed circuit: the first fix follows the last, every fit\n"
+    "                    is centred, wrapping around the ends (none is one-sided),\n"
+    "                    and the closure, the lift and the RMF holonomy are reported.\n"
+    "                    Without it, a track whose last fix repeats the first within\n"
+    "                    the noise is taken as closed, and the summary says so\n"
+    "  --open            never closed, even where the last fix repeats the first\n";
 static const char help_tail[] =
     "\n"
     "--order auto (the default, but 2 for GPS logs: roads and speed profiles are\n"
@@ -90,6 +100,7 @@ typedef struct options {
   fk_track_parameter parameter;
   int have_origin;
   int order_given; /* --order given: else auto, order 2 for GPS logs */
+  int closed;      /* 1 --closed, -1 --open, 0 (default) closed if the ends repeat */
   double origin[3];
   fk_sample_opts smooth;
   fk_output_options out;
@@ -118,7 +129,17 @@ typedef struct track_curve {
   fk_sample_info info;
   fk_sample_opts smooth; /* the options' window and order, the curve's rounding */
   fk_vec3 quantum;       /* the printed quantum of the coordinates as read */
+  double time_origin;    /* the first fix's time (s since 1970) that t counts
+                            from, for date-time stamps; NaN: t as read */
   double origin[3];
+  /* the loop (close_track) */
+  int closed;            /* fitted as one period of a closed curve */
+  const char *closed_by; /* "option" (--closed), "auto", or NULL (open) */
+  int last_repeats;      /* the last fix repeats the first within the noise */
+  int appended;          /* the first fix was appended after the last */
+  double ends_apart;     /* |p_last - p_first| before closing, metres */
+  double ends_noise;     /* the noise bound it was held against, metres */
+  double median_chord;   /* of the fixes, metres */
 } track_curve;
 
 /* The file's name without folders and extension: the default base name. */
@@ -180,6 +201,13 @@ static int parse_options(int argc, char **argv, options *o) {
         fk_cli_error("--parameter '%s' is not one of auto, time, arclength", v);
         return -1;
       }
+    } else if (!strcmp(a, "--closed") || !strcmp(a, "--open")) {
+      const int want = a[2] == 'c' ? 1 : -1;
+      if (o->closed == -want) {
+        fk_cli_error("--closed and --open exclude each other");
+        return -1;
+      }
+      o->closed = want;
     } else if (!strcmp(a, "--smooth")) {
       if (!(v = fk_option_value(argc, argv, &i)) || parse_smooth(v, &o->smooth)) {
         if (v) fk_cli_error("--smooth '%s' is not auto, none or a number of samples", v);
@@ -248,12 +276,13 @@ static int clean(track_curve *c) {
   return 0;
 }
 
-/* Enough points for the window, after cleaning (and merging zero chords). */
+/* Enough points for the window, after cleaning (and merging zero chords);
+ * a closed track's last sample, the first's repeat, is not one of them. */
 static int enough(const track_curve *c, size_t min_points) {
-  if (c->tab.n >= min_points) return 0;
-  fk_cli_error("%s: %zu point%s%s, at least %zu needed", c->label, c->tab.n,
-               c->tab.n == 1 ? "" : "s",
-               c->fixes.n_in > c->tab.n ? " left after merging and dropping" : "", min_points);
+  const size_t n = c->tab.n - (c->closed && c->tab.n ? 1 : 0);
+  if (n >= min_points) return 0;
+  fk_cli_error("%s: %zu point%s%s, at least %zu needed", c->label, n, n == 1 ? "" : "s",
+               c->fixes.n_in > n ? " left after merging and dropping" : "", min_points);
   return -1;
 }
 
@@ -293,6 +322,20 @@ static int slowly_changing(const fk_track_table *tab, int c, double q) {
     slow += fabs(d) < 10 * q;
   }
   return q > 0 && 10 * slow > tab->n;
+}
+
+/* A time stamp at or above this (1973-03-03) is taken as a date-time,
+ * seconds since 1970, rather than a clock of the user's that starts near 0. */
+#define DATE_TIME_MIN 1e8
+
+/* "2026-05-01T10:00:00.012Z" for seconds since 1970. */
+static void iso_utc(double v, char *buf, size_t len) {
+  const double whole = floor(v);
+  const time_t sec = (time_t)whole;
+  struct tm *g = gmtime(&sec);
+  char date[32] = "?";
+  if (g) strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%S", g);
+  snprintf(buf, len, "%s.%03dZ", date, (int)fmin(999, floor((v - whole) * 1000 + 0.5)));
 }
 
 /* The rounding bound of a GPS log's coordinates (fk_sample_opts'
@@ -337,6 +380,136 @@ static size_t chords(const fk_vec3 *p, size_t n, double *t) {
   return 0;
 }
 
+/* ---- closed circuits -------------------------------------------------------- */
+
+/* The last fix repeats the first "within the noise" when |p_last -
+ * p_first| is at most ENDS_NOISE_K times the deviation of the difference
+ * of two independent fixes, sqrt(|sigma_first|^2 + |sigma_last|^2) with
+ * sigma the noise measured per component over the first and the last 64
+ * fixes (the probes of sample_diff.h at order 2, the least affected by
+ * the track's own shape), plus twice the rounding bound (each end may be
+ * off by it), AND at most half the median chord. K = 4: for Gaussian
+ * noise alike in the components, |d|^2 over that variance is chi-square
+ * with 3 degrees of freedom divided by 3, which exceeds K^2 = 16 with
+ * probability 2e-10; that leaves room for the noise level's own error
+ * (~10% from 64 probes) and for a receiver's bias drifting between the
+ * start and the finish. Half a chord: a last fix nearer the first than
+ * half a step is where the first is, not where the sample after the last
+ * would be (a step on); without it a genuine last sample a step before
+ * the start is taken for a repeat wherever the noise bound exceeds a step
+ * (tests/cli/test_cmd_track_closed.py's loop: 0.3 m of noise, the last fix
+ * 2.0 m before the first, the bound 2.7 m), and moving it onto the first
+ * would fold two steps into one. */
+#define ENDS_NOISE_K 4.0
+#define ENDS_CHORDS 0.5
+/* --closed on ends further apart than this many median chords: the
+ * closing step is a jump, and the summary says so (a step up to 3 times
+ * the usual one is a speed change or a dropped fix). */
+#define ENDS_FAR_STEPS 3.0
+
+static int cmp_double(const void *a, const void *b) {
+  const double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* a (n entries of size bytes) with room for one more; NULL stays NULL.
+ * Where that fails, *ok becomes 0 and a is returned (still the table's). */
+static void *grow(void *a, size_t size, size_t n, int *ok) {
+  if (!a || !*ok) return a;
+  void *b = realloc(a, (n + 1) * size);
+  if (!b) *ok = 0;
+  return b ? b : a;
+}
+
+/* The median of the positive differences of x[0..n) (n >= 2), 0 if none;
+ * sorts scratch[0..n-1). */
+static double median_step(const double *x, size_t n, double *scratch) {
+  size_t m = 0;
+  for (size_t i = 1; i < n; i++)
+    if (x[i] - x[i - 1] > 0) scratch[m++] = x[i] - x[i - 1];
+  if (!m) return 0;
+  qsort(scratch, m, sizeof *scratch, cmp_double);
+  return scratch[m / 2];
+}
+
+/* Whether the track is a closed circuit, and if so its loop closed in the
+ * table (after cleaning and the conversion to metres): --closed, or
+ * (without --open) a last fix that repeats the first within the noise
+ * (above). A closed track ends with the first fix again, one period on,
+ * which frames.h's closed fit takes as the repeat of sample 0 (its results
+ * are sample 0's: the polyline, the frames and the lift close, and the
+ * report gives the closure and the RMF holonomy). The period follows:
+ *   - the last fix repeats the first: it is the repeat, at its own time
+ *     (the time the loop took) with the first fix's position exactly;
+ *   - else (--closed only) the first fix is appended after the last, at
+ *     the last time plus the median time step (the receiver's rate) and
+ *     with the arc length the closing chord; the summary says how far the
+ *     ends are apart (a jump the fit has to cross if they are far).
+ * 0, or -1 after a message. */
+static int close_track(track_curve *c, size_t min_points) {
+  fk_track_table *tab = &c->tab;
+  const size_t n = tab->n, nb = (n + 63) / 64;
+  if (n < min_points) return 0; /* enough() says so */
+  double *t = malloc(n * sizeof *t), *d = malloc(n * sizeof *d);
+  fk_vec3 *bs = malloc(nb * sizeof *bs);
+  if (!t || !d || !bs) {
+    free(t);
+    free(d);
+    free(bs);
+    fk_cli_error("out of memory");
+    return -1;
+  }
+  const int timed = c->fixes.parameter == FK_TRACK_PARAMETER_TIME;
+  double dt = 0;
+  if (timed) dt = median_step(tab->time, n, d);
+  t[0] = 0;
+  for (size_t i = 1; i < n; i++) t[i] = t[i - 1] + fk_vec3_dist(tab->p[i], tab->p[i - 1]);
+  c->median_chord = median_step(t, n, d);
+  int probes = 1; /* the parameter increases: the probes can measure */
+  if (timed) /* from the first fix, as fit() counts (date-times are ~1.8e9 s) */
+    for (size_t i = 0; i < n; i++) t[i] = tab->time[i] - tab->time[0];
+  for (size_t i = 1; i < n; i++) probes = probes && t[i] > t[i - 1];
+  c->ends_apart = fk_vec3_dist(tab->p[n - 1], tab->p[0]);
+  c->ends_noise = 2 * fk_vec3_norm(c->smooth.half_quantum);
+  if (probes) {
+    fk_sample_pool_noise(t, tab->p, n, 2, bs, NULL);
+    const fk_vec3 a = bs[0], b = bs[nb - 1];
+    c->ends_noise += ENDS_NOISE_K * sqrt(fk_vec3_dot(a, a) + fk_vec3_dot(b, b));
+  }
+  free(t);
+  free(d);
+  free(bs);
+  c->last_repeats = c->ends_apart <= c->ends_noise &&
+                    c->ends_apart <= ENDS_CHORDS * c->median_chord;
+  c->closed = c->o->closed > 0 || (c->o->closed == 0 && c->last_repeats);
+  c->closed_by = !c->closed ? NULL : c->o->closed > 0 ? "option" : "auto";
+  if (!c->closed) return 0;
+  size_t last = n - 1;
+  if (!c->last_repeats) {
+    int ok = 1;
+    tab->time = grow(tab->time, sizeof *tab->time, n, &ok);
+    tab->p = grow(tab->p, sizeof *tab->p, n, &ok);
+    tab->front = grow(tab->front, sizeof *tab->front, n, &ok);
+    tab->left = grow(tab->left, sizeof *tab->left, n, &ok);
+    tab->up = grow(tab->up, sizeof *tab->up, n, &ok);
+    tab->line = grow(tab->line, sizeof *tab->line, n, &ok);
+    if (!ok) {
+      fk_cli_error("out of memory");
+      return -1;
+    }
+    last = n;
+    tab->n = n + 1;
+    c->appended = 1;
+    if (tab->time) tab->time[last] = tab->time[n - 1] + dt;
+    tab->line[last] = tab->line[0];
+  }
+  tab->p[last] = tab->p[0];
+  if (tab->front) tab->front[last] = tab->front[0];
+  if (tab->left) tab->left[last] = tab->left[0];
+  if (tab->up) tab->up[last] = tab->up[0];
+  return 0;
+}
+
 static int fit_error(const track_curve *c, fk_status st, size_t min_points) {
   const char *path = c->o->path;
   size_t i = c->info.bad_index, n = c->tab.n;
@@ -373,8 +546,14 @@ static int fit(track_curve *c, size_t min_points) {
     return -1;
   }
   fk_status st;
+  c->time_origin = NAN;
   if (c->fixes.parameter == FK_TRACK_PARAMETER_TIME) {
-    memcpy(t, tab->time, n * sizeof *t);
+    /* Date-time stamps (seconds since 1970, ~1.8e9 in 2026) count from the
+     * first fix, which the report names: t = 12.4 s reads better than
+     * t = 1777629612.4, and the differences are exact (Sterbenz). */
+    if (tab->time[0] >= DATE_TIME_MIN) c->time_origin = tab->time[0];
+    for (size_t i = 0; i < n; i++)
+      t[i] = isnan(c->time_origin) ? tab->time[i] : tab->time[i] - c->time_origin;
     c->parameter = "time";
   } else {
     size_t bad = chords(tab->p, n, t);
@@ -386,6 +565,10 @@ static int fit(track_curve *c, size_t min_points) {
     }
     c->parameter = "chord_length";
   }
+  /* closed (close_track): the last sample is the first's repeat, one
+   * period on, and the period is exactly the span the fit sees */
+  c->smooth.closed = c->closed;
+  c->smooth.period = c->closed ? t[n - 1] - t[0] : 0;
   st = fk_frames_from_samples_into(t, tab->p, &c->smooth, &c->a.frames, &c->info);
   if (st != FK_OK && st != FK_EDEGENERATE) goto fail;
   if (c->fixes.parameter != FK_TRACK_PARAMETER_TIME && c->info.smoothed) {
@@ -398,6 +581,7 @@ static int fit(track_curve *c, size_t min_points) {
       c->fitted_fault = tab->line[bad]; /* keep the first fit, and say so */
     } else {
       c->parameter = "fitted_chord_length";
+      if (c->closed) c->smooth.period = t2[n - 1] - t2[0];
       st = fk_frames_from_samples_into(t2, tab->p, &c->smooth, &c->a.frames, &c->info);
     }
   }
@@ -436,7 +620,7 @@ static void track_json(FILE *f, const void *ctx) {
   const track_curve *c = ctx;
   const fk_track_fixes *r = &c->fixes;
   fprintf(f, "\"track\": {\"format\": \"%s\", \"points\": %zu, \"points_read\": %zu, ",
-          format_name(c), c->tab.n, r->n_in);
+          format_name(c), c->tab.n - (size_t)c->appended, r->n_in);
   fprintf(f, "\"parameter\": \"%s\", \"parameter_asked\": \"%s\", \"time_stamps\": ",
           c->parameter, fk_track_parameter_name(c->o->parameter));
   fk_json_str(f, fk_track_time_state_text(r->time));
@@ -448,6 +632,14 @@ static void track_json(FILE *f, const void *ctx) {
   fprintf(f, ", \"half_window\": %ld, \"smoothed\": %s, \"noise\": ", c->info.half_window,
           c->info.smoothed ? "true" : "false");
   fk_json_vec(f, c->info.noise);
+  fputs(", \"time_origin\": ", f);
+  if (isnan(c->time_origin)) {
+    fputs("null", f);
+  } else {
+    char iso[64];
+    iso_utc(c->time_origin, iso, sizeof iso);
+    fprintf(f, "{\"seconds\": %.17g, \"utc\": \"%s\"}", c->time_origin, iso);
+  }
   fputs(", \"quantum\": ", f);
   fk_json_vec(f, c->quantum);
   fputs(", \"rounding\": ", f);
@@ -469,6 +661,19 @@ static void track_json(FILE *f, const void *ctx) {
     else fputs("null", f);
     fputc('}', f);
   }
+  fprintf(f, ", \"closed\": %s, \"closed_by\": ", c->closed ? "true" : "false");
+  if (c->closed_by) fk_json_str(f, c->closed_by);
+  else fputs("null", f);
+  fprintf(f, ", \"last_repeats_first\": %s, \"ends_apart\": ",
+          c->last_repeats ? "true" : "false");
+  fk_json_num(f, c->ends_apart);
+  fputs(", \"ends_noise_bound\": ", f);
+  fk_json_num(f, c->ends_noise);
+  fputs(", \"median_chord\": ", f);
+  fk_json_num(f, c->median_chord);
+  fputs(", \"period\": ", f);
+  if (c->closed) fk_json_num(f, c->smooth.period);
+  else fputs("null", f);
   fputs(", \"fixes\": {", f);
   json_event(f, "repeated", r->repeated);
   fputs(", ", f);
@@ -503,28 +708,62 @@ static void summary_event(FILE *f, int *first, const char *what_one, const char 
   *first = 0;
 }
 
+/* The loop's line (close_track): how it was closed, or why not. */
+static void closed_summary(FILE *f, const track_curve *c) {
+  const double gap = c->ends_apart, bound = c->ends_noise;
+  const double steps = c->median_chord > 0 ? gap / c->median_chord : 0;
+  const char *head = "  closed          ", *more = "\n                  ";
+  if (!c->closed) {
+    if (c->last_repeats)
+      fprintf(f, "%sno (--open), though the last fix repeats the first within the%s"
+                 "noise (%.3g m apart, within %.3g m)\n", head, more, gap, bound);
+    return;
+  }
+  if (c->last_repeats && !strcmp(c->closed_by, "auto"))
+    fprintf(f, "%sthe last fix repeats the first within the noise (%.3g m apart,%s"
+               "within %.3g m): taken as closed, every fit wraps around the ends%s"
+               "(--open fits it open)\n", head, gap, more, bound, more);
+  else if (c->last_repeats)
+    fprintf(f, "%s--closed; the last fix repeats the first within the noise (%.3g m%s"
+               "apart, within %.3g m): it closes the loop\n", head, gap, more, bound);
+  else if (steps <= ENDS_FAR_STEPS)
+    fprintf(f, "%s--closed: the ends are %.3g m apart (%.2g median steps); the first%s"
+               "fix is repeated after the last to close the loop\n", head, gap, steps, more);
+  else
+    fprintf(f, "%s--closed, but the ends are %.3g m apart (%.3g median steps; the%s"
+               "noise explains %.3g m): the loop is closed by a jump of that length,%s"
+               "which the fits near the ends wrap across\n", head, gap, steps, more, bound, more);
+}
+
 static void track_summary(FILE *f, const void *ctx) {
   const track_curve *c = ctx;
   const fk_track_fixes *r = &c->fixes;
+  const size_t fixes = c->tab.n - (size_t)c->appended; /* the closing repeat is no fix */
   char n_text[64];
-  if (r->n_in != c->tab.n) snprintf(n_text, sizeof n_text, "%zu of %zu", c->tab.n, r->n_in);
-  else snprintf(n_text, sizeof n_text, "%zu", c->tab.n);
+  if (r->n_in != fixes) snprintf(n_text, sizeof n_text, "%zu of %zu", fixes, r->n_in);
+  else snprintf(n_text, sizeof n_text, "%zu", fixes);
   fprintf(f, "  track           %s: %s points (%s), parameter %s, window %ld samples%s,\n"
              "                  noise (%.3g, %.3g, %.3g)\n",
           c->o->path, n_text, c->what[0] ? c->what : format_name(c),
           param_words(c->parameter), 2 * c->info.half_window + 1,
           c->info.smoothed ? " (least squares)" : "", c->info.noise.x, c->info.noise.y,
           c->info.noise.z);
+  closed_summary(f, c);
   if (c->a.frames.degenerate_count == c->a.frames.n)
     fputs("  frames          none: the curvature is zero within its bar at every sample (a\n"
           "                  straight track, or noise that hides every turn); the tangents,\n"
           "                  speeds and what follows from them are still given, the rotation\n"
           "                  files are empty and the tube follows the rotation-minimising frame\n",
           f);
+  if (!isnan(c->time_origin)) {
+    char iso[64];
+    iso_utc(c->time_origin, iso, sizeof iso);
+    fprintf(f, "  time            t in seconds from %s (the first fix)\n", iso);
+  }
   const fk_vec3 q = c->quantum, hq = c->smooth.half_quantum;
-  if (q.x > 0 || q.y > 0 || q.z > 0)
-    fprintf(f, "  rounding        printed to (%.3g, %.3g, %.3g): each coordinate within +-(%.3g, "
-               "%.3g, %.3g) m\n", q.x, q.y, q.z, hq.x, hq.y, hq.z);
+  if (hq.x > 0 || hq.y > 0 || hq.z > 0)
+    fprintf(f, "  rounding        printed to (%.3g, %.3g, %.3g), slowly changing: each fit "
+               "bounded for +-(%.3g, %.3g, %.3g) m of it\n", q.x, q.y, q.z, hq.x, hq.y, hq.z);
   if (c->smooth.order == FK_SAMPLE_ORDER_AUTO)
     fprintf(f, "  orders          chosen per sample: 2 at %zu, 4 at %zu, 6 at %zu, 8 at %zu\n",
             c->info.order_count[1], c->info.order_count[2], c->info.order_count[3],
@@ -555,7 +794,11 @@ static void track_summary(FILE *f, const void *ctx) {
 static int analyse(track_curve *c, const fk_geo_enu *enu, size_t min_points) {
   const int timed = c->fixes.parameter == FK_TRACK_PARAMETER_TIME;
   if (fk_analysis_begin(&c->a, c->tab.n) || fit(c, min_points)) return -1;
-  c->curve = (fk_curve){.name = c->name, .summary = c->o->path};
+  /* a closed track's frames close (its last sample repeats the first):
+   * periodic, so the report gives the closure */
+  c->curve = (fk_curve){.name = c->name, .summary = c->o->path,
+                        .periodicity = c->closed ? FK_CURVE_PERIODIC : FK_APERIODIC,
+                        .period = c->closed ? c->smooth.period : 0};
   c->a.report.curve = &c->curve;
   c->a.report.source = c->o->path;
   c->a.report.t0 = c->a.frames.t[0];
@@ -635,7 +878,7 @@ int fk_cmd_track(int argc, char **argv) {
     }
     if ((enu && to_enu(o.path, enu, &c->tab)) ||
         fk_track_fixes_merge_zero_chords(&c->tab, &c->fixes) != FK_OK ||
-        enough(c, min_points) ||
+        close_track(c, min_points) || enough(c, min_points) ||
         fk_rider_options_check(&o.rider, c->fixes.parameter == FK_TRACK_PARAMETER_TIME))
       goto done;
     c->rider = o.rider; /* each curve its own rider (it outlives the report) */

@@ -39,7 +39,7 @@ void fk_frames_free(fk_frames *f) {
   free(f->torsion_error); free(f->speed); free(f->arclength); free(f->speed_rate);
   free(f->tangent_error); free(f->frame_error);
   free(f->quaternion); free(f->rotation_vector); free(f->darboux);
-  free(f->degenerate); free(f->unverified); free(f->half_span);
+  free(f->degenerate); free(f->unverified); free(f->half_span); free(f->curvature_vector);
   memset(f, 0, sizeof *f);
 }
 
@@ -66,7 +66,8 @@ static int frames_alloc(fk_frames *f, size_t n) {
   f->degenerate = malloc(n * sizeof *f->degenerate);
   f->unverified = malloc(n * sizeof *f->unverified);
   f->half_span = malloc(n * sizeof *f->half_span);
-  if (f->unverified && f->half_span && f->t && f->point && f->T && f->N && f->B && f->curvature && f->torsion &&
+  f->curvature_vector = malloc(n * sizeof *f->curvature_vector);
+  if (f->unverified && f->half_span && f->curvature_vector && f->t && f->point && f->T && f->N && f->B && f->curvature && f->torsion &&
       f->curvature_error && f->torsion_error && f->speed && f->arclength && f->speed_rate &&
       f->tangent_error && f->frame_error &&
       f->quaternion && f->rotation_vector && f->darboux && f->degenerate)
@@ -127,10 +128,19 @@ static fk_status choose_step(const fk_diff *d, fk_alpha_fn alpha, const void *ct
   return FK_OK;
 }
 
-/* A sampled track (fk_frames_from_samples): its data, window and noise. */
+/* A sampled track (fk_frames_from_samples): its data, window and noise.
+ * Out's sample i is sample i + offset of t, p: offset 0 for an open track;
+ * for a closed one (fk_sample_opts.closed) t, p are the periodic extension
+ * (pad_periodic) and offset is the padding before the track's first
+ * sample. */
 typedef struct sample_src {
   const double *t;
   const fk_vec3 *p;
+  size_t n;        /* samples in t, p */
+  size_t n_window; /* the windows are at most this many samples (2k + 1 <=
+                      n_window): the track's own, so that a closed track's
+                      window never holds a sample twice */
+  long offset;     /* a multiple of BLOCK (see pad_periodic) */
   int norders, orders[4]; /* the orders tried (one unless FK_SAMPLE_ORDER_AUTO) */
   long k; /* half window, FK_SAMPLE_WINDOW_NONE or FK_SAMPLE_WINDOW_AUTO */
   const fk_vec3 *block_sigma[4]; /* fk_sample_pool_noise's, per 64 samples, per order */
@@ -159,6 +169,16 @@ typedef struct chunk {
   int reports; /* the chunk the calling thread sweeps: it reports progress */
 } chunk;
 
+/* kappa N = dT/ds = ((alpha' x alpha'') x alpha') / |alpha'|^4 wherever
+ * there is a tangent, also where kappa is zero within its bar (frames.h);
+ * divided one factor at a time, as frenet.c's curvature. */
+static fk_vec3 curvature_vector(const fk_jet *jet, const fk_frenet *fr) {
+  const double v = fr->speed;
+  if (!(v > fr->speed_error)) return (fk_vec3){0, 0, 0};
+  const fk_vec3 c = fk_vec3_cross(jet->d[1], jet->d[2]);
+  return fk_vec3_scale(fk_vec3_scale(fk_vec3_cross(c, jet->d[1]), 1.0 / v / v), 1.0 / v / v);
+}
+
 /* Store sample i from its jet. */
 static void store(chunk *c, long i, const fk_jet *jet, fk_quat *last_q,
                   int *have_last) {
@@ -186,6 +206,7 @@ static void store(chunk *c, long i, const fk_jet *jet, fk_quat *last_q,
   f->degenerate[i] = (unsigned char)fr.degenerate;
   f->unverified[i] = (unsigned char)!jet->verified;
   f->half_span[i] = jet->h;
+  if (f->curvature_vector) f->curvature_vector[i] = curvature_vector(jet, &fr);
   if (fr.degenerate) {
     c->degenerate_count++;
     f->quaternion[i] = (fk_quat){0, 0, 0, 0};
@@ -401,13 +422,14 @@ static fk_status sweep_direct(chunk *c) {
  * thread's weight caches start empty (zeroed). */
 static fk_status sweep_samples(chunk *c) {
   const sample_src *s = c->src;
-  const size_t n = c->out->n;
+  const size_t n = s->n;
   const int search = s->k == FK_SAMPLE_WINDOW_AUTO;
   fk_sample_search *ss[4] = {NULL};
   double *work[4] = {NULL};
   fk_status st = FK_OK;
   for (int q = 0; q < s->norders && st == FK_OK; q++) {
-    if (search) st = (ss[q] = fk_sample_search_new(n, s->orders[q])) ? FK_OK : FK_ENOMEM;
+    if (search)
+      st = (ss[q] = fk_sample_search_new(s->n_window, s->orders[q])) ? FK_OK : FK_ENOMEM;
     if (ss[q]) fk_sample_search_quantum(ss[q], s->half_quantum);
     else st = (work[q] = calloc(fk_sample_work_doubles(s->k), sizeof(double))) ? FK_OK : FK_ENOMEM;
   }
@@ -419,14 +441,18 @@ static fk_status sweep_samples(chunk *c) {
     int order = s->orders[cur], found = 0;
     double best = INFINITY;
     const int all = i % ORDER_GROUP == 0;
+    /* the sample in t, p; offset being a multiple of BLOCK, the padded
+     * index keeps i's place in its block and in the window search's
+     * groups of 16, so the result still does not depend on the threads */
+    const size_t ip = (size_t)(i + s->offset);
     for (int q = all ? 0 : cur; q < (all ? s->norders : cur + 1); q++) {
-      const fk_vec3 sigma = s->block_sigma[q][i / BLOCK];
+      const fk_vec3 sigma = s->block_sigma[q][ip / BLOCK];
       long kq = s->k;
       int rc;
       if (search) {
-        rc = fk_sample_best_jet(ss[q], s->t, s->p, n, (size_t)i, sigma, &cand, &kq);
+        rc = fk_sample_best_jet(ss[q], s->t, s->p, n, ip, sigma, &cand, &kq);
       } else {
-        rc = fk_sample_jet_at(s->t, s->p, n, (size_t)i, s->orders[q], s->k, work[q], &cand);
+        rc = fk_sample_jet_at(s->t, s->p, n, ip, s->orders[q], s->k, work[q], &cand);
         cand.half_quantum = s->half_quantum;
         if (rc == 0) fk_sample_bound(&cand, sigma);
       }
@@ -442,8 +468,8 @@ static fk_status sweep_samples(chunk *c) {
     }
     if (!found) {
       memset(&sj, 0, sizeof sj);
-      sj.jet.t = s->t[i];
-      sj.jet.d[0] = s->p[i];
+      sj.jet.t = s->t[ip];
+      sj.jet.d[0] = s->p[ip];
     }
     sj.jet.verified = 1; /* a track's bars are sample_diff.h's */
     s->k_used[i] = k;
@@ -500,13 +526,14 @@ static int thread_count(size_t n) {
   return t < 1 ? 1 : (int)t;
 }
 
-/* proto: the chunk's inputs (curve or track, and out); the samples are
- * split among the threads. */
-static fk_status sweep_all(const chunk *proto, double *bad_t) {
+/* proto: the chunk's inputs (curve or track, and out); out's samples
+ * [0, count) are split among the threads (count < out->n for a closed
+ * track whose last sample repeats the first: close_loop fills it). */
+static fk_status sweep_all(const chunk *proto, size_t count, double *bad_t) {
   chunk chunks[FK_MAX_THREADS];
   fk_frames *out = proto->out;
-  const int T = thread_count(out->n);
-  const long n = (long)out->n;
+  const int T = thread_count(count);
+  const long n = (long)count;
   /* Chunks start at multiples of BLOCK, so the noise is pooled over the
    * same blocks whatever the number of threads: the result is the same. */
   for (int c = 0; c < T; c++) {
@@ -558,7 +585,7 @@ fk_status fk_frames_compute_into(fk_alpha_fn alpha, const void *ctx, double t0,
   fk_status st = choose_step(&d, alpha, ctx, t0, t1, out->n, out, &p, bad_t);
   const chunk proto = {.d = &d, .pilots = &p, .alpha = alpha, .ctx = ctx, .t0 = t0, .t1 = t1,
                        .out = out};
-  if (st == FK_OK) st = sweep_all(&proto, bad_t);
+  if (st == FK_OK) st = sweep_all(&proto, out->n, bad_t);
   fk_pilots_free(&p);
   if (st != FK_OK) return st;
   integrate_arclength(out);
@@ -589,10 +616,141 @@ static fk_status check_track(const double *t, const fk_vec3 *p, size_t n, size_t
   return FK_OK;
 }
 
-/* The options and the count, before anything is read. */
+/* The options and the count, before anything is read: a closed track
+ * needs a finite positive period (its relation to t is closed_track's). */
 static int valid_track_request(const fk_sample_opts *o, size_t n) {
   const size_t need = fk_sample_min_points(o);
-  return need > 0 && n >= need && n <= FK_FRAMES_MAX_SAMPLES;
+  if (!(need > 0 && n >= need && n <= FK_FRAMES_MAX_SAMPLES)) return 0;
+  if (o->closed != 0 && o->closed != 1) return 0;
+  return !o->closed || (isfinite(o->period) && o->period > 0);
+}
+
+/* A closed track's period against its span (t checked already): *repeat
+ * = 1 when the last sample is the first one period on (t[n-1] - t[0] =
+ * period exactly and p[n-1] = p[0]), which is then not fitted but gets
+ * sample 0's results (close_loop); else the period must exceed the span,
+ * so that the periodic extension's t still increases. The samples fitted,
+ * n - *repeat, must be enough for the window. FK_EINVAL with *bad = n (the
+ * period) or n - 1 (a last sample at t[0] + period elsewhere than p[0]). */
+static fk_status closed_track(const double *t, const fk_vec3 *p, size_t n,
+                              const fk_sample_opts *o, int *repeat, size_t *bad) {
+  *repeat = 0;
+  if (!o->closed) return FK_OK;
+  const double span = t[n - 1] - t[0];
+  *bad = n;
+  if (span == o->period) {
+    const fk_vec3 a = p[n - 1], b = p[0];
+    if (!(a.x == b.x && a.y == b.y && a.z == b.z)) {
+      *bad = n - 1;
+      return FK_EINVAL;
+    }
+    *repeat = 1;
+    return n - 1 >= fk_sample_min_points(o) ? FK_OK : FK_EINVAL;
+  }
+  return o->period > span ? FK_OK : FK_EINVAL;
+}
+
+/* The widest half window any sample's fit can take on a closed track of
+ * nd samples: AUTO's candidates stop at 2k + 1 <= nd (sweep_samples gives
+ * the search n_window = nd), a given k is below that too (the count
+ * check), NONE and the noise probes take each order's k_min. A window
+ * wider than the loop would hold a sample twice (at t and t + P), one
+ * error counted as two independent ones, which the noise bound does not
+ * allow; within nd every window holds distinct samples. */
+static long widest_half_window(const fk_sample_opts *o, size_t nd, const int *orders,
+                               int norders) {
+  long w = 0;
+  for (int q = 0; q < norders; q++) {
+    const long kmin = fk_sample_min_half_window(orders[q]);
+    if (kmin > w) w = kmin;
+  }
+  if (o->half_window == FK_SAMPLE_WINDOW_AUTO && (long)((nd - 1) / 2) > w)
+    w = (long)((nd - 1) / 2);
+  if (o->half_window > w) w = o->half_window;
+  return w;
+}
+
+/* The periodic extension of a closed track of nd samples into tp, pp[0,
+ * N): sample j is the track's sample (j - L) mod nd, its t moved by as
+ * many periods as it wrapped (t - P before the first sample, t + P past
+ * the last; more than once when the padding exceeds the track). L, the
+ * padding before the first sample, is the widest half window rounded up
+ * to a multiple of BLOCK: out's blocks of 64 are then blocks of the padded
+ * arrays (the noise is pooled over the same samples whatever the threads)
+ * and the window search's every-16th full search falls on the same
+ * samples; the padding after the last is the widest half window. Every
+ * window is then centred: none reaches an end of the padded arrays.
+ * Returns FK_EINVAL if the extension's t does not increase (a gap P -
+ * (t[nd-1] - t[0]) lost in the rounding of t). */
+static fk_status pad_periodic(const double *t, const fk_vec3 *p, size_t nd, double period,
+                              size_t L, size_t N, double *tp, fk_vec3 *pp) {
+  const long m = (long)nd;
+  for (size_t j = 0; j < N; j++) {
+    const long q = (long)j - (long)L;
+    const long wraps = q >= 0 ? q / m : -((-q + m - 1) / m);
+    const size_t src = (size_t)(q - wraps * m);
+    tp[j] = wraps ? t[src] + (double)wraps * period : t[src];
+    pp[j] = p[src];
+    if (j && !(tp[j] > tp[j - 1])) return FK_EINVAL;
+  }
+  return FK_OK;
+}
+
+/* The rms of the pooled block levels over samples [a, a + n) of the
+ * padded arrays (a a multiple of BLOCK): a closed track's measured noise,
+ * over its own samples, not the padding's copies of them. */
+static fk_vec3 noise_over(const fk_vec3 *block_sigma, size_t a, size_t n) {
+  double sx = 0, sy = 0, sz = 0;
+  for (size_t b = a / BLOCK; b * BLOCK < a + n; b++) {
+    const size_t end = (b + 1) * BLOCK < a + n ? (b + 1) * BLOCK : a + n;
+    const double w = (double)(end - b * BLOCK);
+    const fk_vec3 s = block_sigma[b];
+    sx += w * s.x * s.x;
+    sy += w * s.y * s.y;
+    sz += w * s.z * s.z;
+  }
+  const double inv = 1.0 / (double)n;
+  return (fk_vec3){sqrt(sx * inv), sqrt(sy * inv), sqrt(sz * inv)};
+}
+
+/* The last sample of a closed track that repeats the first (closed_track):
+ * sample 0's results at t[0] + P. Copied, not fitted: its window would be
+ * sample 0's moved by one period, equal to rounding, but the window search
+ * starts from the sample before's choice and the noise is pooled over
+ * another block, so a fit of its own could differ within the bars, and
+ * the report's closure (checks.h) and RMF holonomy (rmf.h) need the loop
+ * to close exactly. The quaternion continues the lift (q_0 or -q_0,
+ * whichever is nearer the last regular sample's): whether it returns to
+ * +q_0 is the homotopy class of the loop (section 23.5). */
+static void close_loop(fk_frames *f, size_t last, double t_last) {
+  const size_t z = 0;
+  f->t[last] = t_last;
+  f->point[last] = f->point[z];
+  f->T[last] = f->T[z];
+  f->N[last] = f->N[z];
+  f->B[last] = f->B[z];
+  f->curvature[last] = f->curvature[z];
+  f->torsion[last] = f->torsion[z];
+  f->curvature_error[last] = f->curvature_error[z];
+  f->torsion_error[last] = f->torsion_error[z];
+  f->speed[last] = f->speed[z];
+  f->speed_rate[last] = f->speed_rate[z];
+  f->tangent_error[last] = f->tangent_error[z];
+  f->frame_error[last] = f->frame_error[z];
+  f->rotation_vector[last] = f->rotation_vector[z];
+  f->darboux[last] = f->darboux[z];
+  f->degenerate[last] = f->degenerate[z];
+  f->unverified[last] = f->unverified[z];
+  f->half_span[last] = f->half_span[z];
+  if (f->curvature_vector) f->curvature_vector[last] = f->curvature_vector[z];
+  fk_quat q = f->quaternion[z];
+  size_t prev = last;
+  while (prev > 0 && f->degenerate[prev - 1]) prev--;
+  if (!f->degenerate[z] && prev > 0 && fk_quat_dot(q, f->quaternion[prev - 1]) < 0)
+    q = fk_quat_neg(q);
+  f->quaternion[last] = q;
+  f->degenerate_count += f->degenerate[z];
+  f->unverified_count += f->unverified[z];
 }
 
 static int cmp_long(const void *a, const void *b) {
@@ -646,10 +804,34 @@ fk_status fk_frames_from_samples_into(const double *t, const fk_vec3 *p,
   info->bad_index = n;
   if (!t || !p || !valid_track_request(o, n)) return FK_EINVAL;
   fk_status st = check_track(t, p, n, &info->bad_index);
+  int repeat = 0;
+  if (st == FK_OK) st = closed_track(t, p, n, o, &repeat, &info->bad_index);
   if (st != FK_OK) return st;
-  const size_t nblocks = (n + BLOCK - 1) / BLOCK;
-  sample_src src = {.t = t, .p = p, .k = o->half_window, .half_quantum = o->half_quantum};
-  src.norders = orders_to_try(o, n, src.orders);
+  const size_t nd = n - (size_t)repeat; /* the samples fitted */
+  sample_src src = {.t = t, .p = p, .n = nd, .n_window = nd, .k = o->half_window,
+                    .half_quantum = o->half_quantum};
+  src.norders = orders_to_try(o, nd, src.orders);
+  double *tp = NULL;
+  fk_vec3 *pp = NULL;
+  if (o->closed) {
+    const size_t w = (size_t)widest_half_window(o, nd, src.orders, src.norders);
+    const size_t L = (w + BLOCK - 1) / BLOCK * BLOCK;
+    src.n = L + nd + w;
+    src.offset = (long)L;
+    tp = malloc(src.n * sizeof *tp);
+    pp = malloc(src.n * sizeof *pp);
+    if (!tp || !pp) st = FK_ENOMEM;
+    else st = pad_periodic(t, p, nd, o->period, L, src.n, tp, pp);
+    if (st != FK_OK) {
+      info->bad_index = n; /* the period */
+      free(tp);
+      free(pp);
+      return st;
+    }
+    src.t = tp;
+    src.p = pp;
+  }
+  const size_t nblocks = (src.n + BLOCK - 1) / BLOCK;
   fk_vec3 *sigma = malloc((size_t)src.norders * nblocks * sizeof *sigma);
   long *k_used = malloc(n * sizeof *k_used);
   signed char *order_used = malloc(n);
@@ -657,11 +839,15 @@ fk_status fk_frames_from_samples_into(const double *t, const fk_vec3 *p,
     free(sigma);
     free(k_used);
     free(order_used);
+    free(tp);
+    free(pp);
     return FK_ENOMEM;
   }
   for (int q = src.norders - 1; q >= 0; q--) { /* the lowest order's overall noise last */
     src.block_sigma[q] = sigma + (size_t)q * nblocks;
-    fk_sample_pool_noise(t, p, n, src.orders[q], sigma + (size_t)q * nblocks, &info->noise);
+    fk_sample_pool_noise(src.t, src.p, src.n, src.orders[q], sigma + (size_t)q * nblocks,
+                         &info->noise);
+    if (o->closed) info->noise = noise_over(src.block_sigma[q], (size_t)src.offset, nd);
   }
   src.k_used = k_used;
   src.order_used = order_used;
@@ -669,9 +855,16 @@ fk_status fk_frames_from_samples_into(const double *t, const fk_vec3 *p,
   out->degenerate_count = out->unverified_count = 0;
   out->so3_residual_max = 0.0;
   const chunk proto = {.src = &src, .out = out};
-  st = sweep_all(&proto, NULL);
+  st = sweep_all(&proto, nd, NULL);
   free(sigma);
+  free(tp);
+  free(pp);
   if (st == FK_OK) {
+    if (repeat) {
+      close_loop(out, nd, t[nd]);
+      k_used[nd] = k_used[0];
+      order_used[nd] = order_used[0];
+    }
     out->step = out->half_span[n / 2];
     out->order = windows_used(k_used, order_used, n, info);
     out->grid_stride = (size_t)info->half_window;

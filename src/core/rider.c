@@ -69,10 +69,14 @@ static fk_status work_init(work *w, const fk_rider *out, size_t n) {
   return FK_OK;
 }
 
-/* kappa N, 0 where the frame is degenerate (a straight piece of track). */
+/* kappa N; at a degenerate sample the frames' curvature vector where they
+ * keep it (timed tracks: kappa is within its bar of 0 there, but the
+ * estimate is still the best one, so a measured turn whose curvature is
+ * not resolved keeps its mean lateral g), else 0 (a straight piece of
+ * track). */
 static fk_vec3 kappa_n(const fk_frames *f, size_t i) {
-  if (f->degenerate[i]) return fk_vec3_make(0, 0, 0);
-  return fk_vec3_scale(f->N[i], f->curvature[i]);
+  if (!f->degenerate[i]) return fk_vec3_scale(f->N[i], f->curvature[i]);
+  return f->curvature_vector ? f->curvature_vector[i] : fk_vec3_make(0, 0, 0);
 }
 
 /* z - (z . T) T: the part of the rest force (0, 0, 1) normal to T. */
@@ -418,6 +422,9 @@ fk_status fk_rider_compute(const fk_frames *f, const fk_vec3 *rmf_normal,
   s->stall_sample = s->bad_sample = f->n;
   if (f->n < 2 || !f->T || !f->tangent_error) return FK_EINVAL;
   fk_frames g = *f;
+  /* the curvature vector at degenerate samples is for measured tracks (a
+   * turn the noise hides); a designed curve's straight is straight */
+  if (!o->timed) g.curvature_vector = NULL;
   fk_vec3 *T = malloc(f->n * sizeof *T);
   double *Te = malloc(f->n * sizeof *Te);
   fk_status st = FK_ENOMEM;

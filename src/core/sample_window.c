@@ -24,6 +24,9 @@
 #define STALE_LIMIT_NO_FRAME 8
 /* Scores at or above this have no frame (fk_sample_score). */
 #define NO_FRAME_SCORE 1e3
+/* A curvature bar this many times the curvature counts as no nearer to a
+ * frame than any larger one (fk_sample_score). */
+#define NO_FRAME_HOPELESS 4.0
 /* Noise pooled over blocks of this many samples (as frames.c's blocks). */
 #define POOL 64
 
@@ -197,7 +200,13 @@ double fk_sample_score(const fk_sample_jet *sj) {
   fk_frenet_from_jet(&sj->jet, &fr);
   if (!(fr.speed > fr.speed_error)) return 1e6 + fmin(fr.speed_error / fr.speed, 1e5);
   const double rk = fr.curvature_error / fr.curvature;
-  if (!(rk < 1.0)) return NO_FRAME_SCORE + fmin(rk, 1e5);
+  /* No frame: the nearer the curvature is to being resolved the better,
+   * but where it is hopeless (a straight, where the curvature is noise
+   * over noise) the tangent and speed decide: a window whose curvature
+   * happens to look large would otherwise win with a far worse speed. */
+  if (!(rk < 1.0))
+    return NO_FRAME_SCORE + fmin(rk, NO_FRAME_HOPELESS) +
+           NO_FRAME_HOPELESS * fmin(fr.speed_error / fr.speed, 1.0);
   const double rt = fr.torsion_error / fabs(fr.torsion);
   return rk + fmin(rt, 1.0);
 }

@@ -53,7 +53,7 @@ static const array_slot curve_arrays[] = {
     SLOT("tangent_error", 1, tangent_error), SLOT("frame_error", 1, frame_error),
     SLOT("quaternion", 4, quaternion),
     SLOT("rotation_vector", 3, rotation_vector), SLOT("darboux", 3, darboux),
-    SLOT("half_span", 1, half_span)};
+    SLOT("half_span", 1, half_span), SLOT("curvature_vector", 3, curvature_vector)};
 #define NSLOTS (sizeof curve_arrays / sizeof curve_arrays[0])
 
 static void **slot_of(fk_frames *f, const array_slot *s) {

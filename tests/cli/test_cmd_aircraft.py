@@ -182,12 +182,15 @@ def case_flight():
                  math.cos(math.radians(20)) / math.cos(math.radians(30)),
                  arr["g_vertical_error"][i])
         # Runway and climb: straight at constant speed, so the force felt is
-        # gravity's alone: vertical cos(theta) (1 on the runway), lateral 0.
+        # gravity's alone: vertical cos(theta) (1 on the runway), lateral 0,
+        # within the bars (the curvature there is zero within its bar, and
+        # its estimate, ~1e-13, carries into the normal force) and to 1e-11.
         for name, th in (("runway", 0), ("climb", 20)):
             for i in interior(name):
                 near(f"{name} g_vertical[{i}]", arr["g_vertical"][i], math.cos(math.radians(th)),
-                     1e-12)
-                near(f"{name} g_lateral[{i}]", arr["g_lateral"][i], 0, 1e-12)
+                     min(arr["g_vertical_error"][i], 1e-11))
+                near(f"{name} g_lateral[{i}]", arr["g_lateral"][i], 0,
+                     min(arr["g_lateral_error"][i], 1e-11))
         # The end: above Paris, at the cruise height. The last point goes
         # through GeographicLib's direct problem to Paris (15 nm) and two
         # conversions (1e-9 m at 3.5e5 m); this file's own inverse converges

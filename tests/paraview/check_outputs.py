@@ -13,7 +13,7 @@ fetches the data (servermanager.Fetch) and checks:
       t 1, T 3, N 3, B 3, curvature 1, torsion 1, curvature_error 1,
       torsion_error 1, speed 1, arclength 1, speed_rate 1, tangent_error 1, frame_error 1,
       quaternion 4 (a b c d, scalar
-      first), rotation_vector 3, darboux 3, half_span 1, degenerate 1, unverified 1 (unsigned
+      first), rotation_vector 3, darboux 3, half_span 1, curvature_vector 3, degenerate 1, unverified 1 (unsigned
       char or int);
     * unverified is 0 everywhere: every curve these tests write is smooth, so
       a step must verify at every sample (diff.h), and the bars are finite;
@@ -80,7 +80,7 @@ CURVE_ARRAYS = [("t", 1), ("T", 3), ("N", 3), ("B", 3), ("curvature", 1), ("tors
                 ("curvature_error", 1), ("torsion_error", 1), ("speed", 1), ("arclength", 1),
                 ("speed_rate", 1), ("tangent_error", 1), ("frame_error", 1),
                 ("quaternion", 4), ("rotation_vector", 3), ("darboux", 3), ("half_span", 1),
-                ("rmf_normal", 3),
+                ("curvature_vector", 3), ("rmf_normal", 3),
                 ("rmf_binormal", 3), ("twist", 1), ("inflection", 1), ("degenerate", 1),
                 ("unverified", 1)]
 TUBE_SCALARS = ["t", "curvature", "torsion", "curvature_error", "torsion_error", "speed",

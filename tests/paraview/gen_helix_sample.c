@@ -91,7 +91,7 @@ int main(int argc, char **argv)
     fk_vtk_compression comp = FK_VTK_ZLIB;
     const double w = sqrt(HA * HA + HC * HC);
     fk_vtk_poly *line, *tube;
-    double *x, *t, *T, *N, *B, *kap, *tau, *kerr, *terr, *speed, *arc, *sr, *te, *fe, *q, *rv, *dv, *rn, *rb, *tw, *hs;
+    double *x, *t, *T, *N, *B, *kap, *tau, *kerr, *terr, *speed, *arc, *sr, *te, *fe, *q, *rv, *dv, *rn, *rb, *tw, *hs, *cv;
     unsigned char *deg, *unv, *infl;
     double *tx, *tn, *tt, *tk, *tq, *tke, *tte, *tsp, *tarc;
     int64_t *off, *con;
@@ -136,13 +136,14 @@ int main(int argc, char **argv)
     rv = fk_vtk_poly_array_f64(line, "rotation_vector", 3);
     dv = fk_vtk_poly_array_f64(line, "darboux", 3);
     hs = fk_vtk_poly_array_f64(line, "half_span", 1);
+    cv = fk_vtk_poly_array_f64(line, "curvature_vector", 3);
     rn = fk_vtk_poly_array_f64(line, "rmf_normal", 3);
     rb = fk_vtk_poly_array_f64(line, "rmf_binormal", 3);
     tw = fk_vtk_poly_array_f64(line, "twist", 1);
     infl = fk_vtk_poly_array_u8(line, "inflection", 1);
     deg = fk_vtk_poly_array_u8(line, "degenerate", 1);
     unv = fk_vtk_poly_array_u8(line, "unverified", 1);
-    if (!(t && T && N && B && kap && tau && kerr && terr && speed && arc && sr && te && fe && q && rv && dv && hs && rn &&
+    if (!(t && T && N && B && kap && tau && kerr && terr && speed && arc && sr && te && fe && q && rv && dv && hs && cv && rn &&
           rb && tw && infl && deg && unv))
         return fail(line, "arrays");
     for (i = 0; i < NSAMP; i++) {
@@ -175,6 +176,7 @@ int main(int argc, char **argv)
         infl[i] = 0;
         speed[i] = w;
         hs[i] = 0; /* closed forms: no step */
+        for (j = 0; j < 3; j++) cv[3 * i + j] = kap[i] * N[3 * i + j];
         arc[i] = w * ti;
         sr[i] = te[i] = fe[i] = 0;
         deg[i] = 0;
