@@ -30,8 +30,8 @@
  * Degenerate geometry. The frame does not exist where alpha' = 0 or kappa = 0.
  * A sample is flagged degenerate when v <= dv (the speed is zero within its
  * error) or kappa <= kappa_error (the curvature is): then N = B = 0 and
- * torsion = torsion_error = 0; T is alpha' / v when v > dv, else 0. Nothing
- * is NaN. Returns the degenerate flag (0 or 1).
+ * torsion = torsion_error = 0; T is alpha' / v when v > dv, else 0 with
+ * T_error = 2 (any unit vector is within 2 of the truth). Nothing is NaN. Returns the degenerate flag (0 or 1).
  */
 #ifndef FRENETKIT_FRENET_H
 #define FRENETKIT_FRENET_H

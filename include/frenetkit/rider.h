@@ -20,7 +20,8 @@
  *  |d point / dt|, speed_rate, arclength s.
  *
  *  Speed. Either the frames' parameter t is time (o->timed = 1): v =
- *  f->speed, dv/dt = f->speed_rate (and at a degenerate sample the normal
+ *  f->speed (0 where the speed is zero within its bar: no tangent, a
+ *  stop), dv/dt = f->speed_rate (and at a degenerate sample the normal
  *  acceleration is v^2 f->curvature_vector where the frames keep it, a
  *  measured track's best estimate, with the same bar as 0 would have). Or (o->timed = 0, "energy mode") the
  *  train runs along the track under gravity, rolling friction and drag:

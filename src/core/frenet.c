@@ -34,6 +34,7 @@ int fk_frenet_from_jet(const fk_jet *jet, fk_frenet *out) {
   f.speed_error = f.speed > 0 ? fk_vec3_dot(fk_vec3_scale(vabs(d1), 1.0 / f.speed), e1) : norm(e1);
   if (!(f.speed > f.speed_error)) { /* alpha' = 0 within its error: no tangent */
     f.degenerate = 1;
+    f.T_error = 2.0; /* T unknown: the largest distance of two unit vectors */
     *out = f;
     return 1;
   }

@@ -426,18 +426,26 @@ fk_status fk_rider_compute(const fk_frames *f, const fk_vec3 *rmf_normal,
    * turn the noise hides); a designed curve's straight is straight */
   if (!o->timed) g.curvature_vector = NULL;
   fk_vec3 *T = malloc(f->n * sizeof *T);
-  double *Te = malloc(f->n * sizeof *Te);
+  double *Te = malloc(f->n * sizeof *Te), *V = malloc(f->n * sizeof *V);
   fk_status st = FK_ENOMEM;
-  if (T && Te) {
+  if (T && Te && V) {
     const size_t borrowed = borrow_tangents(f, T, Te);
     g.T = T;
     g.tangent_error = Te;
+    /* Timed: where the speed is zero within its bar (no tangent) the
+     * vehicle stands, v = 0 (the fit's own value there is noise over a
+     * short window, often many times the true speed); dv/dt stays the
+     * fit's, which the bar of a borrowed tangent covers. */
+    for (size_t i = 0; i < f->n; i++)
+      V[i] = o->timed && !(fk_vec3_norm(f->T[i]) > 0.5) ? 0.0 : f->speed[i];
+    g.speed = V;
     st = borrowed == (size_t)-1 ? FK_EDEGENERATE : rider_compute(&g, rmf_normal, o, out, s);
     s->borrowed_tangents = borrowed == (size_t)-1 ? 0 : borrowed;
     if (st == FK_EDEGENERATE) s->bad_sample = 0;
   }
   free(T);
   free(Te);
+  free(V);
   return st;
 }
 
