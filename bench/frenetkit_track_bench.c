@@ -255,7 +255,8 @@ int main(int argc, char **argv) {
   double cli_clean = time_cli(cli, clean_csv, dir, &rss_clean);
   double cli_noisy = time_cli(cli, noisy_csv, dir, &rss_noisy);
 
-  printf("track: helix, %d points (%d turns), order 2 (track's default), medians of %d runs\n", N, TURNS, REPS);
+  printf("track: helix, %d points (%d turns); (1) order 2, (2) the CLI's default "
+         "(--order auto); medians of %d runs\n", N, TURNS, REPS);
   printf("(1) frames from samples, clean, --smooth none (k = %ld) %7.0f ns/point (%.2f Mpoints/s)\n",
          k_none, 1e9 * none / N, N / none / 1e6);
   printf("    clean, --smooth auto (k = %ld)                     %7.0f ns/point (%.2f Mpoints/s)\n",
