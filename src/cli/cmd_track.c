@@ -223,6 +223,22 @@ static int parse_options(int argc, char **argv, options *o) {
   return fk_rider_options_check(&o->rider, 1);
 }
 
+/* A time stamp at or above this (1973-03-03) is taken as a date-time,
+ * seconds since 1970, rather than a clock of the user's that starts near 0. */
+#define DATE_TIME_MIN 1e8
+
+/* "2026-05-01T10:00:00Z" for seconds since 1970, with the milliseconds
+ * ("...:00.012Z") if ms. */
+static void iso_utc(double v, int ms, char *buf, size_t len) {
+  const double whole = floor(v);
+  const time_t sec = (time_t)whole;
+  struct tm *g = gmtime(&sec);
+  char date[32] = "?";
+  if (g) strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%S", g);
+  if (ms) snprintf(buf, len, "%s.%03dZ", date, (int)fmin(999, floor((v - whole) * 1000 + 0.5)));
+  else snprintf(buf, len, "%sZ", date);
+}
+
 /* "time stamps ..." of a time state, for messages and the summary. */
 static void time_reason(const fk_track_fixes *r, char *buf, size_t len) {
   switch (r->time) {
@@ -232,9 +248,9 @@ static void time_reason(const fk_track_fixes *r, char *buf, size_t len) {
     /* Seconds since 1970 (track_table.h): shown as a date when they look
      * like one (1990 .. 2200), since a placeholder date is the usual cause. */
     if (v >= 631152000.0 && v < 7258118400.0) {
-      time_t s = (time_t)floor(v);
-      struct tm *g = gmtime(&s);
-      if (g) strftime(iso, sizeof iso, " (%Y-%m-%dT%H:%M:%SZ)", g);
+      char date[32];
+      iso_utc(v, 0, date, sizeof date);
+      snprintf(iso, sizeof iso, " (%s)", date);
     }
     snprintf(buf, len, "the time stamps are all equal, %.17g s%s: they carry no information",
              v, iso);
@@ -322,20 +338,6 @@ static int slowly_changing(const fk_track_table *tab, int c, double q) {
     slow += fabs(d) < 10 * q;
   }
   return q > 0 && 10 * slow > tab->n;
-}
-
-/* A time stamp at or above this (1973-03-03) is taken as a date-time,
- * seconds since 1970, rather than a clock of the user's that starts near 0. */
-#define DATE_TIME_MIN 1e8
-
-/* "2026-05-01T10:00:00.012Z" for seconds since 1970. */
-static void iso_utc(double v, char *buf, size_t len) {
-  const double whole = floor(v);
-  const time_t sec = (time_t)whole;
-  struct tm *g = gmtime(&sec);
-  char date[32] = "?";
-  if (g) strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%S", g);
-  snprintf(buf, len, "%s.%03dZ", date, (int)fmin(999, floor((v - whole) * 1000 + 0.5)));
 }
 
 /* The rounding bound of a GPS log's coordinates (fk_sample_opts'
@@ -637,7 +639,7 @@ static void track_json(FILE *f, const void *ctx) {
     fputs("null", f);
   } else {
     char iso[64];
-    iso_utc(c->time_origin, iso, sizeof iso);
+    iso_utc(c->time_origin, 1, iso, sizeof iso);
     fprintf(f, "{\"seconds\": %.17g, \"utc\": \"%s\"}", c->time_origin, iso);
   }
   fputs(", \"quantum\": ", f);
@@ -757,7 +759,7 @@ static void track_summary(FILE *f, const void *ctx) {
           f);
   if (!isnan(c->time_origin)) {
     char iso[64];
-    iso_utc(c->time_origin, iso, sizeof iso);
+    iso_utc(c->time_origin, 1, iso, sizeof iso);
     fprintf(f, "  time            t in seconds from %s (the first fix)\n", iso);
   }
   const fk_vec3 q = c->quantum, hq = c->smooth.half_quantum;

@@ -456,7 +456,8 @@ static fk_status sweep_samples(chunk *c) {
         cand.half_quantum = s->half_quantum;
         if (rc == 0) fk_sample_bound(&cand, sigma);
       }
-      const double score = rc == 0 ? fk_sample_score(&cand) : INFINITY;
+      /* one order tried here: nothing to compare, so no second frame for a score */
+      const double score = rc == 0 && all && s->norders > 1 ? fk_sample_score(&cand) : 0.0;
       if (rc == 0 && (!found || score < best)) {
         sj = cand;
         best = score;
