@@ -12,6 +12,9 @@
  *   fk_status fk_rider_compute(const fk_frames *f, const fk_vec3 *rmf_normal,
  *                              const fk_rider_opts *o, fk_rider *out,
  *                              fk_rider_summary *sum);
+ *   size_t fk_rider_front_disagreements(const fk_frames *f,
+ *                                       const fk_vec3 *front,
+ *                                       double front_error, size_t *first);
  *
  * ======================================================================
  *  CONVENTIONS. Metres, seconds, radians; world z up, gravity g along -z,
@@ -92,6 +95,19 @@
  *  his LEFT, i.e. he feels thrown to the right, as in an unbanked left
  *  turn), g_longitudinal = f . T (positive: pushed forward by the seat
  *  back, as when accelerating).
+ *
+ *  Given tangents (o->front != NULL): the rider's direction T_i is
+ *  o->front[i] normalised, with the bar o->front_error in place of the
+ *  frames' tangent_error, everywhere the rider uses T: the pitch T_z of
+ *  the energy equation, the projection of gravity, the rider's frame
+ *  [T, left, up] and g_longitudinal = f . T. The acceleration keeps the
+ *  frames' kappa N (perpendicular to the fitted T, which agrees with
+ *  front within tangent_error + front_error on a consistent file). A
+ *  designed track's tangents are exact to their printed digits, where a
+ *  fitted tangent carries the fit's bias: on a lift (held, g_longitudinal
+ *  = T_z) the bar falls from the fit's ~1e-2 near an arc's ends to
+ *  front_error. fk_rider_front_disagreements counts the samples where the
+ *  given and the fitted tangents disagree beyond both bars.
  *
  *  Heartline (o->heartline = H != 0): the forces at the rider's heart, the
  *  point p + H up, rather than at the track. That curve is differentiated
@@ -204,6 +220,11 @@ typedef struct fk_rider_opts {
   double heartline;   /* H, m, finite: the heart at p + H up; 0 = track */
   const fk_vec3 *up;  /* n track up vectors, or NULL: bank for zero lateral
                          force on the RMF (then rmf_normal is needed) */
+  const fk_vec3 *front; /* n track tangents given with the track (e.g. the
+                           Front vectors of a NoLimits 2 export), or NULL:
+                           the frames' fitted T ("Given tangents" above) */
+  double front_error;   /* the bar on |front_i - true T_i| (after
+                           normalising), finite, >= 0; used with front */
 } fk_rider_opts;
 
 /* gravity = FK_STANDARD_GRAVITY, energy mode, everything else 0/NULL. */
@@ -282,16 +303,27 @@ typedef struct fk_rider_summary {
  * Returns FK_OK, or FK_EINVAL (NULL f, o or out, n < 2, gravity not finite
  * and positive, v0, friction, drag < 0 or not finite, heartline not finite,
  * lift_end > n, lift_end >= 2 with v0 = 0, timed with friction, drag or
- * lift_end nonzero, rmf_normal NULL with o->up NULL, bank wanted without
- * rmf_normal, an up or rmf vector parallel to T, too few samples for the
- * heartline), FK_EDEGENERATE (no sample has a tangent), FK_ENOMEM,
- * FK_ENONFINITE (a non-finite input value other than a bar);
+ * lift_end nonzero, front_error not finite or < 0 with front given,
+ * rmf_normal NULL with o->up NULL, bank wanted without rmf_normal, an up
+ * or rmf vector parallel to T, too few samples for the heartline), FK_EDEGENERATE (no sample has a tangent), FK_ENOMEM,
+ * FK_ENONFINITE (a non-finite input value other than a bar, or a given
+ * front vector that is not finite or shorter than 0.5);
  * sum->bad_sample names the sample behind an FK_EDEGENERATE, an up vector
  * parallel to T or a non-finite value. On failure the output arrays'
  * contents are undefined. */
 fk_status fk_rider_compute(const fk_frames *f, const fk_vec3 *rmf_normal,
                            const fk_rider_opts *o, fk_rider *out,
                            fk_rider_summary *sum);
+
+/* The samples where the given tangents front (n vectors, normalised here)
+ * and the frames' fitted T disagree beyond both bars: |front_i/|front_i| -
+ * T_i| > tangent_error_i + front_error (samples without a tangent, T = 0,
+ * and those with a bar not finite are not counted). *first (may be NULL):
+ * the first such sample, or n. A count > 0 says the file's tangents are
+ * not those of its points (an edited file, or a fit whose bar is short);
+ * 0 with f or front NULL. */
+size_t fk_rider_front_disagreements(const fk_frames *f, const fk_vec3 *front,
+                                    double front_error, size_t *first);
 
 #ifdef __cplusplus
 }

@@ -110,6 +110,13 @@
 extern "C" {
 #endif
 
+/* The bar on the direction of a NoLimits 2 Front vector: each of its
+ * components is printed to six decimals (<= 5e-7) from single precision
+ * (about 3e-7), so it is off the spline's true tangent by at most
+ * sqrt(3) * 8e-7 = 1.4e-6 before normalising and 2.8e-6 after; 1e-5 keeps
+ * the margin of the frame check above (rider.h, "Given tangents"). */
+#define FK_NL2_FRONT_ERROR 1e-5
+
 typedef enum fk_track_format {
   FK_TRACK_AUTO = 0, /* detect from the header */
   FK_TRACK_XYZ,

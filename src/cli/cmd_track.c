@@ -805,6 +805,10 @@ static int analyse(track_curve *c, const fk_geo_enu *enu, size_t min_points) {
   c->a.report.source = c->o->path;
   c->a.report.t0 = c->a.frames.t[0];
   c->a.report.t1 = c->a.frames.t[c->tab.n - 1];
+  /* rider.h, "Given tangents": a designed track's Front vectors are exact to
+   * their digits, where the fitted tangent carries the fit's bias */
+  c->rider.opts.front = c->tab.front;
+  c->rider.opts.front_error = FK_NL2_FRONT_ERROR;
   if (fk_report_add_section(&c->a.report, (fk_report_section){track_json, track_summary, c}) ||
       fk_analysis_add_rmf(&c->a) ||
       (fk_rider_wanted(&c->rider, timed) &&

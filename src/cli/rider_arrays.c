@@ -185,6 +185,8 @@ int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec
   }
   fk_status st = fk_rider_compute(&a->frames, a->rmf_normal, &r->opts, &out, &r->sum);
   if (st != FK_OK) rider_error(st, r, &a->frames);
+  r->front_disagreements = fk_rider_front_disagreements(&a->frames, r->opts.front,
+                                                        r->opts.front_error, &r->front_first);
   /* the rider keeps no pointer to the up vectors: the road's go now */
   free(road_up);
   r->opts.up = r->vehicle_used == FK_VEHICLE_COASTER ? up : NULL;

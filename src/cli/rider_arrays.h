@@ -46,6 +46,8 @@ typedef struct fk_rider_cli {
   const fk_geo_enu *enu;
   /* after fk_add_rider_arrays: */
   fk_vehicle vehicle_used; /* never auto */
+  size_t front_disagreements, front_first; /* opts.front against the fit's T
+                                              (fk_rider_front_disagreements) */
   fk_rider_summary sum;
   const fk_frames *frames;
   const fk_vec3 *up, *left; /* the rider's frame, in the polydata */
@@ -75,7 +77,9 @@ int fk_rider_wanted(const fk_rider_cli *r, int timed_input);
  * g_longitudinal_error, rider_up, rider_left, weightless, weightless_possible
  * to a->poly, and the report section "rider" (rider_report.h), and for a
  * ground vehicle "ground" (ground_report.h). up: the track's own up vectors
- * or NULL; used by the coaster only. r->enu as above. r must outlive the
+ * or NULL; used by the coaster only. r->opts.front (with front_error), if
+ * the command set it: the track's own tangents, for every vehicle (rider.h,
+ * "Given tangents"). r->enu as above. r must outlive the
  * report. Returns 0, or -1 after a message (for a ground vehicle on a
  * vertical tangent, one naming the sample). */
 int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec3 *up);

@@ -108,6 +108,13 @@ void fk_rider_report_json(FILE *o, const void *ctx) {
   fk_json_str(o, fk_vehicle_name(r->vehicle));
   fputs(", \"up\": ", o);
   fk_json_str(o, up_source(r));
+  fputs(", \"tangent\": ", o);
+  fk_json_str(o, r->opts.front ? "file" : "fitted");
+  if (r->opts.front) {
+    fputs(", \"tangent_error\": ", o);
+    fk_json_num(o, r->opts.front_error);
+    fprintf(o, ", \"tangent_disagreements\": %zu", r->front_disagreements);
+  }
   fputs(", \"v0\": ", o);
   fk_json_num(o, r->energy ? r->opts.v0 : NAN);
   fputs(", \"friction\": ", o); fk_json_num(o, r->opts.friction);
@@ -261,6 +268,14 @@ void fk_rider_report_summary(FILE *o, const void *ctx) {
           r->vehicle != FK_VEHICLE_AUTO ? "--vehicle"
           : r->enu ? "auto: a geodetic track, --vehicle to change"
                    : "auto: not a geodetic track, --vehicle to change");
+  if (r->opts.front) {
+    fprintf(o, "  tangent         the file's front vectors (bar %.0e)", r->opts.front_error);
+    if (r->front_disagreements)
+      fprintf(o, "; %zu samples disagree with the fitted tangent beyond both bars, the first "
+                 "at s = %.1f m\n", r->front_disagreements, f->arclength[r->front_first]);
+    else
+      fputs(", within the bars of the fitted tangent everywhere\n", o);
+  }
   const size_t end = s->stall_sample; /* the samples reached (n if no stall) */
   print_component(o, "g vertical", s->vertical_min, s->vertical_max, r->g[0], r->g_error[0], f,
                   end);

@@ -73,10 +73,15 @@ static fk_status work_init(work *w, const fk_rider *out, size_t n) {
  * keep it (timed tracks: kappa is within its bar of 0 there, but the
  * estimate is still the best one, so a measured turn whose curvature is
  * not resolved keeps its mean lateral g), else 0 (a straight piece of
- * track). */
+ * track). Made normal to the rider's T: the fitted N already is (to
+ * rounding), but given tangents (rider.h) differ from the fitted ones by
+ * the fit's error, and a normal acceleration has no part along the
+ * track, so that g_longitudinal on a lift is T_z exactly. */
 static fk_vec3 kappa_n(const fk_frames *f, size_t i) {
-  if (!f->degenerate[i]) return fk_vec3_scale(f->N[i], f->curvature[i]);
-  return f->curvature_vector ? f->curvature_vector[i] : fk_vec3_make(0, 0, 0);
+  fk_vec3 k = !f->degenerate[i]      ? fk_vec3_scale(f->N[i], f->curvature[i])
+              : f->curvature_vector ? f->curvature_vector[i]
+                                    : fk_vec3_make(0, 0, 0);
+  return fk_vec3_sub(k, fk_vec3_scale(f->T[i], fk_vec3_dot(k, f->T[i])));
 }
 
 /* z - (z . T) T: the part of the rest force (0, 0, 1) normal to T. */
@@ -341,7 +346,7 @@ static void summarise(const fk_frames *f, const work *w,
 }
 
 fk_rider_opts fk_rider_opts_default(void) {
-  fk_rider_opts o = {FK_STANDARD_GRAVITY, 0, 0.0, 0.0, 0.0, 0, 0.0, NULL};
+  fk_rider_opts o = {FK_STANDARD_GRAVITY, 0, 0.0, 0.0, 0.0, 0, 0.0, NULL, NULL, 0.0};
   return o;
 }
 
@@ -356,7 +361,36 @@ static int opts_valid(const fk_frames *f, const fk_vec3 *rmf,
   if (o->timed && (o->friction != 0 || o->drag != 0 || o->lift_end != 0))
     return 0;
   if (!rmf && (!o->up || out->bank)) return 0;
+  if (o->front && !(isfinite(o->front_error) && o->front_error >= 0)) return 0;
   return 1;
+}
+
+/* The given tangents in place of the fitted ones (rider.h, "Given
+ * tangents"); the index of a front that is not finite or too short to
+ * have a direction, or n. */
+static size_t take_fronts(const fk_rider_opts *o, size_t n, fk_vec3 *T, double *Te) {
+  for (size_t i = 0; i < n; i++) {
+    const double len = fk_vec3_norm(o->front[i]);
+    if (!fk_vec3_isfinite(o->front[i]) || !(len > 0.5)) return i;
+    T[i] = fk_vec3_scale(o->front[i], 1 / len);
+    Te[i] = o->front_error;
+  }
+  return n;
+}
+
+size_t fk_rider_front_disagreements(const fk_frames *f, const fk_vec3 *front,
+                                    double front_error, size_t *first) {
+  size_t count = 0, n = f ? f->n : 0;
+  if (first) *first = n;
+  for (size_t i = 0; front && i < n; i++) {
+    const double len = fk_vec3_norm(front[i]), bar = f->tangent_error[i] + front_error;
+    if (!(fk_vec3_norm(f->T[i]) > 0.5) || !isfinite(bar) || !(len > 0)) continue;
+    if (fk_vec3_norm(fk_vec3_sub(fk_vec3_scale(front[i], 1 / len), f->T[i])) > bar) {
+      if (first && !count) *first = i;
+      count++;
+    }
+  }
+  return count;
 }
 
 /* A sample without a tangent (a stop: alpha' = 0 within its bar) borrows
@@ -430,6 +464,7 @@ fk_status fk_rider_compute(const fk_frames *f, const fk_vec3 *rmf_normal,
   fk_status st = FK_ENOMEM;
   if (T && Te && V) {
     const size_t borrowed = borrow_tangents(f, T, Te);
+    const size_t bad_front = o->front ? take_fronts(o, f->n, T, Te) : f->n;
     g.T = T;
     g.tangent_error = Te;
     /* Timed: where the speed is zero within its bar (no tangent) the
@@ -439,9 +474,12 @@ fk_status fk_rider_compute(const fk_frames *f, const fk_vec3 *rmf_normal,
     for (size_t i = 0; i < f->n; i++)
       V[i] = o->timed && !(fk_vec3_norm(f->T[i]) > 0.5) ? 0.0 : f->speed[i];
     g.speed = V;
-    st = borrowed == (size_t)-1 ? FK_EDEGENERATE : rider_compute(&g, rmf_normal, o, out, s);
-    s->borrowed_tangents = borrowed == (size_t)-1 ? 0 : borrowed;
+    st = bad_front < f->n           ? FK_ENONFINITE
+         : borrowed == (size_t)-1 && !o->front ? FK_EDEGENERATE
+                                  : rider_compute(&g, rmf_normal, o, out, s);
+    s->borrowed_tangents = borrowed == (size_t)-1 || o->front ? 0 : borrowed;
     if (st == FK_EDEGENERATE) s->bad_sample = 0;
+    if (bad_front < f->n) s->bad_sample = bad_front;
   }
   free(T);
   free(Te);

@@ -824,6 +824,60 @@ static void test_coaster(void) {
 }
 
 /* Bad arguments are refused, each with its status. */
+/* Given tangents (rider.h): on the vertical loop at constant v0 (energy,
+ * held by a lift over the whole run so dv/dt = 0), g_longitudinal = T_z of
+ * the tangents used. The exact tangents give what the fitted ones give;
+ * tangents pitched by d = 1e-3 rad give g_longitudinal = sin(th + d) with
+ * the bar front_error, and disagree with the fit at every sample where
+ * front_error < d (|front - T| = 2 sin(d/2) = d to 4e-8 relative). */
+static void test_given_front(void) {
+  puts("given tangents");
+  loop_ctx c = {10, 1};
+  const size_t n = 201;
+  const double d = 1e-3;
+  ride a, b;
+  fk_rider_opts o = fk_rider_opts_default();
+  o.v0 = 5;
+  o.lift_end = n;
+  CHECK(ride_run(&a, loop_curve, &c, 0, 2, n, ZUP, &o) && a.st == FK_OK);
+  fk_vec3 *front = malloc(n * sizeof *front);
+  CHECK(front != NULL);
+  if (!front || a.st != FK_OK) { free(front); ride_free(&a); return; }
+  for (size_t i = 0; i < n; i++) {
+    const double th = c.w * a.f.t[i] + d; /* loop_curve's T is (cos, 0, sin) */
+    front[i] = fk_vec3_make(3 * cos(th), 0, 3 * sin(th)); /* not unit: normalised */
+  }
+  o.front = front;
+  o.front_error = 1e-9;
+  CHECK(ride_run(&b, loop_curve, &c, 0, 2, n, ZUP, &o) && b.st == FK_OK);
+  worst w = {0};
+  for (size_t i = 0; i < n && b.st == FK_OK; i++) {
+    const double want = sin(c.w * a.f.t[i] + d);
+    worst_add(&w, i, b.out.g_longitudinal[i], want, 8 * EPS);
+    CHECK(b.out.g_longitudinal_error[i] <= 1e-9 + 1e-14);
+    CHECK(fabs(a.out.g_longitudinal[i] - sin(c.w * a.f.t[i])) <=
+          a.out.g_longitudinal_error[i]);
+  }
+  worst_check("g_longitudinal = the given tangent's T_z", &w);
+  size_t first = 0;
+  CHECK(fk_rider_front_disagreements(&a.f, front, 1e-4, &first) == n && first == 0);
+  CHECK(fk_rider_front_disagreements(&a.f, front, 1e-2, &first) == 0 && first == n);
+  CHECK(fk_rider_front_disagreements(&a.f, NULL, 1e-2, &first) == 0);
+  ride_free(&b);
+  /* bad given tangents: a bar that is not one, a vector with no direction */
+  fk_rider_opts e = o;
+  e.front_error = -1;
+  CHECK(fk_rider_compute(&a.f, a.rmf, &e, &a.out, &a.sum) == FK_EINVAL);
+  e.front_error = NAN;
+  CHECK(fk_rider_compute(&a.f, a.rmf, &e, &a.out, &a.sum) == FK_EINVAL);
+  e.front_error = 0;
+  front[7] = fk_vec3_make(0, 0, 0);
+  CHECK(fk_rider_compute(&a.f, a.rmf, &e, &a.out, &a.sum) == FK_ENONFINITE);
+  CHECK(a.sum.bad_sample == 7);
+  free(front);
+  ride_free(&a);
+}
+
 static void test_errors(void) {
   puts("argument checks");
   loop_ctx c = {10, 1};
@@ -894,6 +948,7 @@ int main(void) {
   test_hill();
   test_heartline();
   test_coaster();
+  test_given_front();
   test_errors();
   return fk_check_failures();
 }
