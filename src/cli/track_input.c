@@ -1,5 +1,6 @@
 /* track_input.c -- FILE, a track table or GPX, into one or more tables
  * (track_input.h). */
+#define _POSIX_C_SOURCE 200809L /* sysconf: the physical memory */
 #include "track_input.h"
 
 #include <errno.h>
@@ -7,16 +8,53 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "args.h"
 #include "outset.h"
 
 enum { ERR_LEN = FK_PATH_MAX + 512 };
 
+/* What `track` holds per fix at its peak, end to end (the text, the
+ * columns, the frames and every output array): make bench part (3)
+ * measures 1257 to 1393 bytes per fix (README, "Performance"); 1500 keeps
+ * a margin. A log that would need more than the machine's physical memory
+ * is refused before it is read, rather than when the memory runs out. */
+#define BYTES_PER_FIX 1500.0
+
+/* The most fixes this machine's memory holds at BYTES_PER_FIX, or 0 if
+ * the system does not say. */
+static size_t fix_budget(void) {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || page <= 0) return 0;
+  const double fixes = (double)pages * (double)page / BYTES_PER_FIX;
+  return fixes < (double)SIZE_MAX ? (size_t)fixes : SIZE_MAX;
+}
+
+/* The rows of a table of `bytes` bytes whose first `headlen` bytes hold
+ * `lines` line ends (at least one row: a file without line ends is one). */
+static double rows_estimate(double bytes, const char *head, size_t headlen) {
+  size_t lines = 0;
+  for (size_t i = 0; i < headlen; i++) lines += head[i] == '\n';
+  return lines ? bytes * (double)lines / (double)headlen : 1.0;
+}
+
+/* -1 after a message if a table of `bytes` bytes, shaped like its head,
+ * has more rows than budget fixes (0: no budget known). */
+static int too_large(const char *path, double bytes, const char *head, size_t headlen,
+                     size_t budget) {
+  const double rows = rows_estimate(bytes, head, headlen);
+  if (!budget || rows <= (double)budget) return 0;
+  fk_cli_error("%s: about %.3g rows (%.3g MB), more than the %zu fixes this machine's memory "
+               "holds (about %.0f bytes each); split the track", path, rows, bytes / 1e6,
+               budget, BYTES_PER_FIX);
+  return -1;
+}
+
 /* The rest of fp after the headlen bytes at head, all in one buffer (for a
  * pipe, which cannot be read twice). 0, or -1 after a message. */
 static int slurp(FILE *fp, const char *path, const char *head, size_t headlen, char **out,
-                 size_t *outlen) {
+                 size_t *outlen, size_t budget) {
   size_t cap = headlen > (1u << 16) ? headlen * 2 : (1u << 16), len = headlen;
   char *buf = malloc(cap);
   if (!buf) {
@@ -26,6 +64,10 @@ static int slurp(FILE *fp, const char *path, const char *head, size_t headlen, c
   memcpy(buf, head, headlen);
   for (;;) {
     if (len == cap) {
+      if (too_large(path, (double)len, buf, len, budget)) { /* an endless pipe */
+        free(buf);
+        return -1;
+      }
       char *b = cap <= SIZE_MAX / 2 ? realloc(buf, cap * 2) : NULL;
       if (!b) {
         free(buf);
@@ -81,7 +123,10 @@ static int segment_table(fk_gpx_segment *s, const char *path, fk_track_table *t)
 static int read_gpx(FILE *fp, const char *path, const char *head, size_t headlen,
                     fk_track_input *in) {
   char err[ERR_LEN];
-  if (fk_gpx_read_stream(fp, path, head, headlen, 0, &in->g, err, sizeof err) != FK_OK) {
+  const size_t budget = fix_budget();
+  const size_t max_points = budget && budget < FK_GPX_DEFAULT_MAX_POINTS ? budget : 0;
+  if (fk_gpx_read_stream(fp, path, head, headlen, max_points, &in->g, err, sizeof err) !=
+      FK_OK) {
     fk_cli_error("%s", err);
     return -1;
   }
@@ -111,15 +156,27 @@ static int read_table(FILE *fp, const char *path, const char *head, size_t headl
     fk_cli_error("%s: out of memory", path);
     return -1;
   }
+  /* A text table has no NUL byte (track_table.h): /dev/zero, /dev/urandom
+   * or a binary file is refused on its first bytes, not read to the end. */
+  const char *nul = memchr(head, '\0', headlen);
+  if (nul) {
+    fk_cli_error("%s: not a text table: a NUL byte at byte %zu", path, (size_t)(nul - head) + 1);
+    return -1;
+  }
+  const size_t budget = fix_budget();
   fk_status st;
-  if (fseek(fp, 0, SEEK_SET) == 0) {
+  long size = -1;
+  if (fseek(fp, 0, SEEK_END) == 0 && (size = ftell(fp)) >= 0 &&
+      too_large(path, (double)size, head, headlen, budget))
+    return -1;
+  if (size >= 0 && fseek(fp, 0, SEEK_SET) == 0) {
     /* A file that can be read again: the table reader's own path, which
      * sizes its buffer from the file. */
     st = fk_track_table_read(path, f, min_points, &in->piece[0].tab, err, sizeof err);
   } else {
     char *text;
     size_t len;
-    if (slurp(fp, path, head, headlen, &text, &len)) return -1;
+    if (slurp(fp, path, head, headlen, &text, &len, budget)) return -1;
     st = fk_track_table_parse(text, len, path, f, min_points, &in->piece[0].tab, err,
                               sizeof err);
     free(text);

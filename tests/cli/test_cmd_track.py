@@ -292,6 +292,25 @@ def case_bad(d):
             b = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
         if a is None or len(a) != len(b) or any(x["curvature"] != y["curvature"] for x, y in zip(a, b)):
             fail("repeated point: the merged table differs from the table without the repeat")
+    # input that is not a table, or too large to hold, is refused on its
+    # first bytes (issue 10): binary data by its NUL bytes (/dev/zero and
+    # /dev/urandom would otherwise be read until memory runs out), a table
+    # by its size: a sparse file of 10^12 bytes whose first 4096 are rows
+    # of 6 bytes holds about 1.7e11 rows, which no machine's memory holds
+    # at the ~1.4 kB per fix track needs (track_input.c)
+    huge = os.path.join(d, "HUGE.csv")
+    with open(huge, "w") as f:
+        f.write("x,y,z\n" + "0,0,0\n" * 682)
+        f.truncate(10 ** 12)
+    for src, needle in (("/dev/zero", "a NUL byte at byte 1"), ("/dev/urandom", "a NUL byte"),
+                        (huge, "more than the")):
+        out = os.path.join(d, "out_big")
+        rc, so, se = run("track", src, "-o", out)
+        if rc != 1 or needle not in se or src not in se or se.count("\n") != 1 or so:
+            fail(f"track {src}: exit {rc}, stderr {se!r}, want 1 and {needle!r}")
+        if os.path.exists(out):
+            fail(f"track {src}: left {out}")
+    os.remove(huge)
     for args, needle in ((["--smooth", "wide"], "--smooth 'wide'"),
                          (["--format", "kml"], "--format 'kml'"),
                          (["--parameter", "speed"], "--parameter 'speed'"),
