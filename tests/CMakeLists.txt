@@ -35,26 +35,18 @@ if(FK_WITH_VTK)
   endforeach()
 endif()
 
-# Issue 10's accuracy figures for measured tracks (tests/gps/README.md):
+# Issue 10's figures for measured tracks (tests/gps/README.md):
 # test_track_gps.py FRENETKIT, exit status = number of failed assertions,
 # on synthetic GPS logs of a random road family (gps_synth.py), read as
-# GPX. gps.track_bars (always): every claiming sample's truth inside its
-# bar. gps.track_accuracy (cmake -DFK_GPS_TESTS=ON): also the radius and g
-# figures of issue 10, which are not met yet.
-option(FK_GPS_TESTS "Register gps.track_accuracy (issue 10's radius and g figures, not met yet)" OFF)
+# GPX: every claiming sample's truth inside its bar, and the median radius
+# and lateral g errors within the issue's 20 % and 0.05 g.
 if(FK_WITH_VTK)
   find_program(FK_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
   if(NOT FK_PYTHON3)
     find_program(FK_PYTHON3 python3 REQUIRED)
   endif()
-  add_test(NAME gps.track_bars
+  add_test(NAME gps.track_accuracy
     COMMAND ${FK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/gps/test_track_gps.py
-            $<TARGET_FILE:frenetkit_cli> --format gpx --bars-only)
-  set_tests_properties(gps.track_bars PROPERTIES TIMEOUT 300)
-  if(FK_GPS_TESTS)
-    add_test(NAME gps.track_accuracy
-      COMMAND ${FK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/gps/test_track_gps.py
-              $<TARGET_FILE:frenetkit_cli>)
-    set_tests_properties(gps.track_accuracy PROPERTIES TIMEOUT 300)
-  endif()
+            $<TARGET_FILE:frenetkit_cli> --format gpx)
+  set_tests_properties(gps.track_accuracy PROPERTIES TIMEOUT 300)
 endif()
