@@ -45,7 +45,11 @@ if(FK_IPO AND NOT FK_SANITIZE AND NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
 endif()
 
 # ---- core: C11 + libm only -------------------------------------------------
-file(GLOB FK_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.c curves/*.c)
+# The frames, bars and rotation curves (src/core), the chapter's own
+# mathematics (src/chapter: four squares, SU(2), SO(4), the matrix
+# exponential) and the catalog's curves (curves/space, curves/rotation).
+file(GLOB FK_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.c src/chapter/*.c curves/space/*.c
+     curves/rotation/*.c)
 add_library(frenetkit ${FK_CORE_SOURCES})
 add_library(frenetkit::frenetkit ALIAS frenetkit)
 target_include_directories(frenetkit PUBLIC
@@ -68,10 +72,11 @@ set_target_properties(frenetkit PROPERTIES
 # ---- VTK adapter and CLI ---------------------------------------------------
 if(FK_WITH_VTK)
   enable_language(CXX)
+  add_subdirectory(src/io)
   add_subdirectory(src/vtk)
   add_subdirectory(src/expr)
   add_subdirectory(src/geo)
-  add_subdirectory(src/gpx)
+  add_subdirectory(src/chapter/claims)
   add_subdirectory(src/cli)
   # The geodesic, rhumb and aircraft commands use the GeographicLib adapter.
   target_link_libraries(frenetkit_cli PRIVATE frenetkit_geo)
@@ -90,7 +95,7 @@ install(TARGETS frenetkit EXPORT frenetkitTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/frenetkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h")
-foreach(adapter vtk expr geo)
+foreach(adapter io vtk expr geo)
   if(TARGET frenetkit_${adapter})
     install(TARGETS frenetkit_${adapter} EXPORT frenetkit_${adapter}Targets
       ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

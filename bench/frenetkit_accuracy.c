@@ -1,7 +1,7 @@
 /* make bench (accuracy part): for each difference order, the worst error of
  * curvature and torsion over the chapter's three curves against their closed
  * forms, and how far the error bars are above the true errors. The closed
- * forms are those of tests/unit/test_frames.c (derivatives by hand). */
+ * forms are those of tests/core/test_frames.c (derivatives by hand). */
 #include <math.h>
 #include <stdio.h>
 

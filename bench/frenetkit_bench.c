@@ -25,8 +25,8 @@
 #include "frenetkit/diff.h"
 #include "frenetkit/fornberg.h"
 #include "frenetkit/frames.h"
-#include "frenetkit/frames_vtp.h"
-#include "frenetkit/vtk_writer.h"
+#include "frenetkit/vtk/frames_vtp.h"
+#include "frenetkit/vtk/poly.h"
 
 #define N 1000000
 #define SIDES 12

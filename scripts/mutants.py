@@ -175,10 +175,10 @@ MUTANTS = [
      "      double avg = 0.5 * (w[half_width + j] + sgn * w[half_width - j])"
      " * (half_width >= 5 ? 1 + 32 * 2.220446049250313e-16 : 1);",
      "^unit[.]test_fornberg$", "r >= 5 weights 32 ulps large"),
-    ("half_circle_short", "curves/rot_half_circle.c",
+    ("half_circle_short", "curves/rotation/rot_half_circle.c",
      "      FK_PI);", "      FK_PI - 24 * 2.220446049250313e-16);",
      "^unit[.]test_rotation_curve$", "half circle radius 24 eps short of pi"),
-    ("exp_taylor_12", "src/core/mat3_exp.c",
+    ("exp_taylor_12", "src/chapter/mat3_exp.c",
      "#define FK_EXP_TAYLOR_DEGREE 16", "#define FK_EXP_TAYLOR_DEGREE 12",
      "^unit[.]test_mat3_exp$", "Taylor degree 12"),
     ("surface_twice_step", "src/core/surface.c",
@@ -211,7 +211,7 @@ MUTANTS = [
      "  for (int m = 0; m <= 3; m++) jet->err[m] = fk_vec3_scale(jet->err[m], 1e6);\n"
      "  jet->d[1].x += 1e-7 * fk_vec3_norm(jet->d[1]);\n}\n",
      VERIFY, "alpha' off by 1e-7 of its size, the bars 10^6 times larger to cover it"),
-    ("seed_ignored", "src/cli/verify/common.c",
+    ("seed_ignored", "src/chapter/claims/common.c",
      "  g->state = ctx->seed ^ h;", "  g->state = h;",
      VERIFY, "fk_vrng_init ignores the seed"),
     ("frame_det_minus_1", "src/core/frenet.c",

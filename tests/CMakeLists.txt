@@ -1,31 +1,31 @@
-# One test program per module: tests/unit/test_<module>.c. Each exits with its
-# number of failures (the GeographicLib convention).
-file(GLOB FK_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.c)
-# test_gpx needs the GPX reader (frenetkit_gpx: expat), built with the
-# text-I/O layer when FK_WITH_VTK is on; it is registered below.
-list(FILTER FK_UNIT_TESTS EXCLUDE REGEX "/test_gpx\\.c$")
-foreach(src ${FK_UNIT_TESTS})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/unit/check.c)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
-  target_compile_options(${name} PRIVATE ${FK_WARNINGS})
-  target_link_libraries(${name} PRIVATE frenetkit)
-  add_test(NAME unit.${name} COMMAND ${name})
-endforeach()
+# One test program per module: tests/<layer>/test_<module>.c, registered as
+# <layer>.test_<module>. Each exits with its number of failures (the
+# GeographicLib convention) and shares tests/common (check.h: CHECK and
+# friends, and the closed forms several tests use).
+function(fk_layer_tests layer)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.c)
+  foreach(src ${_srcs})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/common/check.c)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+    target_compile_options(${name} PRIVATE ${FK_WARNINGS})
+    target_link_libraries(${name} PRIVATE ${ARGN})
+    add_test(NAME ${layer}.${name} COMMAND ${name} ${FK_TEST_ARGS_${name}})
+  endforeach()
+endfunction()
+fk_layer_tests(core frenetkit)
+fk_layer_tests(chapter frenetkit)
 if(FK_SANITIZE)
   target_compile_definitions(test_frames_property PRIVATE N_RANDOM=6)
 endif()
-if(TARGET frenetkit_gpx)
-  add_executable(test_gpx unit/test_gpx.c unit/check.c)
-  target_include_directories(test_gpx PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
-  target_compile_options(test_gpx PRIVATE ${FK_WARNINGS})
-  target_link_libraries(test_gpx PRIVATE frenetkit::frenetkit_gpx)
-  add_test(NAME unit.test_gpx COMMAND test_gpx)
-  set_tests_properties(unit.test_gpx PROPERTIES TIMEOUT 300)
+if(FK_WITH_VTK)
+  # io: the table and GPX readers (frenetkit_io) and the command line's
+  # text output (frenetkit_textout: the CSV table, %.17g)
+  set(FK_TEST_ARGS_test_csv_table ${CMAKE_CURRENT_BINARY_DIR}/csv_out)
+  fk_layer_tests(io frenetkit_textout)
+  set_tests_properties(io.test_gpx PROPERTIES TIMEOUT 300)
 endif()
 
-# Tests of the other layers live beside their own CMakeLists so that each
-# layer's tests can be read (and skipped) as a unit.
 foreach(dir consumer)
   add_subdirectory(${dir})
 endforeach()

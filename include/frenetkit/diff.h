@@ -64,8 +64,8 @@
  * fails has no trustworthy bar: the step must shrink (step.h does that).
  *
  * Measured: the true error is below the bound at every sample of the random
- * curve family of tests/unit/test_frames_property.c and of 10^5 samples per
- * catalog curve and order (tests/unit/test_frames.c); README, Accuracy.
+ * curve family of tests/core/test_frames_property.c and of 10^5 samples per
+ * catalog curve and order (tests/core/test_frames.c); README, Accuracy.
  */
 #ifndef FRENETKIT_DIFF_H
 #define FRENETKIT_DIFF_H

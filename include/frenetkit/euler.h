@@ -42,7 +42,7 @@
  *  with o as composition of maps, is R_x(phi) R_y(theta) R_z(psi): that is
  *  the FIXED-axes reading of "zyx" (and it points the nose DOWN 20 degrees,
  *  contrary to the text; the moving reading points it up, see
- *  tests/unit/test_euler.c).
+ *  tests/core/test_euler.c).
  *  A fixed-axes sequence "fmc" is the moving sequence "cmf" with the
  *  angles reversed; both are offered so that the angles keep the order
  *  in which the rotations are performed.

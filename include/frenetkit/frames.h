@@ -173,7 +173,7 @@ fk_status fk_frames_compute_into(fk_alpha_fn alpha, const void *ctx, double t0,
  * of t), step_mode FK_STEP_DIRECT, grid_stride the half window used.
  * Accuracy: the bars cover the true error as in diff.h (measured on the
  * helix, twisted cubic and Viviani's curve, uniform and jittered, clean,
- * quantised and noisy: tests/unit/test_frames_samples.c, README).
+ * quantised and noisy: tests/core/test_frames_samples.c, README).
  * Threads as fk_frames_compute (chunks of whole 64-sample blocks): the
  * result does not depend on their number.
  * Closed tracks (o->closed = 1, o->period = P): the samples are one period
@@ -187,7 +187,7 @@ fk_status fk_frames_compute_into(fk_alpha_fn alpha, const void *ctx, double t0,
  * rounded up to a multiple of 64, keeping the blocks and the threads'
  * independence), the noise pooled over its blocks of 64; out keeps the n
  * samples' results. There are no ends: no one-sided window, the first and
- * last samples bounded like any other (tests/unit/test_frames_closed.c:
+ * last samples bounded like any other (tests/core/test_frames_closed.c:
  * Viviani's curve and the trefoil, clean and noisy, every sample within
  * its bar, the ends no worse than the rest and 2.9 to 150 times better than
  * an open fit's; the same values, within the bars, whichever sample

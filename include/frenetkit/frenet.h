@@ -21,7 +21,7 @@
  *   dtau     <= d(det) / |c|^2 + 2 |tau| d|c| / |c|
  * (the triple product's three terms: what cancels inside a cross product is
  * not charged, which keeps the torsion's bar near the error when the
- * components differ in size by orders, tests/unit/test_frames_property.c)
+ * components differ in size by orders, tests/core/test_frames_property.c)
  * so they bound the true error as long as the jet's bounds do (the
  * second-order terms are smaller by another factor e / |alpha^(m)|). The
  * frame vectors get norm bounds: |dT| <= 2 |e1| / v, |dB| <= 2 |ec| / |c|,

@@ -71,7 +71,7 @@ extern "C" {
  * Accuracy: the method is fourth order. For samples of a smooth curve
  * with spacing h in arclength, each step is exact to O(h^5) and r_i is
  * within C h^4 of the true RMF over a fixed length (measured in
- * tests/unit/test_rmf.c: the circular helix a = 1, c = 1/2 over two turns,
+ * tests/core/test_rmf.c: the circular helix a = 1, c = 1/2 over two turns,
  * angle error 3.2e-7 at n = 100, 1.2e-9 at n = 400, 1/16 per doubling,
  * 4e-15 at n = 10000; the trefoil's holonomy, 2.9e-13 at n = 4000). A planar curve keeps r = the
  * plane's normal, or r = the in-plane normal J T, to rounding: reflections

@@ -145,7 +145,7 @@
  * times), t_j carries the noise too: to first order the tangential part of
  * a point's error moves t_j along the curve instead of moving the point off
  * it, and the probe and the fit see only the normal part (2 of 3 dof).
- * Tested: the bars still cover (tests/unit/test_frames_samples.c).
+ * Tested: the bars still cover (tests/core/test_frames_samples.c).
  *
  * Cost per sample: NONE O(g^2) (Fornberg, probe); least squares O(k g)
  * (Stieltjes, k <= FK_SAMPLE_MAX_HALF_NODES nodes each side), or O(k) when

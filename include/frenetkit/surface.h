@@ -37,7 +37,7 @@
  * alpha(u)] e_k are differentiated once per u, and beta once per v, so a
  * grid costs O(nu + nv) differentiations instead of O(nu nv), with exactly
  * the same result as differentiating u -> gamma(u) beta(v) directly (up to
- * rounding; tests/unit/test_surface.c compares the two). fk_surface_sample_fn
+ * rounding; tests/core/test_surface.c compares the two). fk_surface_sample_fn
  * differentiates u -> f(u, v) and v -> f(u, v) at every point.
  * Singular points: with error bars e_u >= |x_u - true x_u|, e_v likewise
  * (Euclidean norms of the jets' componentwise bounds), the cross product is

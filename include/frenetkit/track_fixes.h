@@ -1,5 +1,5 @@
 /* frenetkit/track_fixes.h -- the conventions of real position logs: clean a
- * track table (track_table.h) before it is differentiated, and say what was
+ * track table (track.h) before it is differentiated, and say what was
  * merged, dropped or flagged. No I/O, no messages: a report struct that the
  * caller prints.
  *
@@ -89,7 +89,7 @@
 #include <stddef.h>
 
 #include "frenetkit/status.h"
-#include "frenetkit/track_table.h"
+#include "frenetkit/track.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -7,7 +7,7 @@
 #include "args.h"
 #include "csv_table.h"
 #include "frenetkit/checks.h"
-#include "frenetkit/frames_vtp.h"
+#include "frenetkit/vtk/frames_vtp.h"
 #include "frenetkit/sample_diff.h"
 #include "frenetkit/tube.h"
 #include "frenetkit/vec3.h"
@@ -37,7 +37,7 @@ int fk_analysis_option(fk_analysis_options *o, int argc, char **argv, int *i) {
     }
     if (fk_parse_size(a, v, 2, 8, &order)) return -1;
     if (order % 2) {
-      fk_cli_error("--order '%s' is not one of %s2, 4, 6, 8", v, o->auto_order ? "auto, " : "");
+      message_error("--order '%s' is not one of %s2, 4, 6, 8", v, o->auto_order ? "auto, " : "");
       return -1;
     }
     o->order = (int)order;
@@ -47,7 +47,7 @@ int fk_analysis_option(fk_analysis_options *o, int argc, char **argv, int *i) {
     if (!(v = fk_option_value(argc, argv, i)) || fk_parse_double(a, v, &o->tube_radius))
       return -1;
     if (!(o->tube_radius > 0)) {
-      fk_cli_error("--tube-radius '%s' must be positive", v);
+      message_error("--tube-radius '%s' must be positive", v);
       return -1;
     }
     return 1;
@@ -68,7 +68,7 @@ int fk_analysis_begin(fk_analysis *a, size_t n) {
   char err[FK_PATH_MAX + 256];
   memset(a, 0, sizeof *a);
   if (fk_frames_curve_poly(n, &a->poly, &a->frames, err, sizeof err) != FK_VTK_OK) {
-    fk_cli_error("%s", err);
+    message_error("%s", err);
     return -1;
   }
   fk_progress_init(&a->progress, n);
@@ -90,12 +90,12 @@ void fk_analysis_free(fk_analysis *a) {
 
 int fk_analysis_status_error(fk_status st, const char *what, double bad_t, size_t n) {
   if (st == FK_ENONFINITE)
-    fk_cli_error("%s is not finite at t = %.17g", what, bad_t);
+    message_error("%s is not finite at t = %.17g", what, bad_t);
   else if (st == FK_EDEGENERATE)
-    fk_cli_error("%s has no Frenet frame: its curvature (or speed) is zero within the "
+    message_error("%s has no Frenet frame: its curvature (or speed) is zero within the "
                  "error bar at all %zu samples; nothing written", what, n);
   else
-    fk_cli_error("%s: %s", what, fk_status_str(st));
+    message_error("%s: %s", what, fk_status_str(st));
   return -1;
 }
 
@@ -116,7 +116,7 @@ static double default_radius(const fk_frames *f) {
 static const char *stage(fk_outset *set, const fk_output_options *out, const char *suffix) {
   char file[FK_PATH_MAX];
   if ((size_t)snprintf(file, sizeof file, "%s%s", out->name, suffix) >= sizeof file) {
-    fk_cli_error("--name '%s' is too long", out->name);
+    message_error("--name '%s' is too long", out->name);
     return NULL;
   }
   return fk_outset_add(set, out->dir, file);

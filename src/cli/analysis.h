@@ -22,7 +22,7 @@
 #include <stddef.h>
 
 #include "frenetkit/frames.h"
-#include "frenetkit/vtk_writer.h"
+#include "frenetkit/vtk/poly.h"
 #include "output_options.h"
 #include "progress.h"
 #include "report.h"

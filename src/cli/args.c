@@ -8,30 +8,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *command = "";
-
-void fk_cli_set_command(const char *name) { command = name; }
-
-void fk_cli_error(const char *fmt, ...) {
-  fk_progress_erase(); /* the message gets a line of its own */
-  va_list ap;
-  va_start(ap, fmt);
-  fprintf(stderr, "frenetkit%s%s: ", *command ? " " : "", command);
-  vfprintf(stderr, fmt, ap);
-  fputc('\n', stderr);
-  va_end(ap);
-}
-
 int fk_parse_double(const char *opt, const char *s, double *out) {
   char *end;
   errno = 0;
   double v = strtod(s, &end);
   if (end == s || *end != '\0') {
-    fk_cli_error("%s '%s' is not a number", opt, s);
+    message_error("%s '%s' is not a number", opt, s);
     return -1;
   }
   if (!isfinite(v) || errno == ERANGE) {
-    fk_cli_error("%s '%s' is not a finite number", opt, s);
+    message_error("%s '%s' is not a finite number", opt, s);
     return -1;
   }
   *out = v;
@@ -43,16 +29,16 @@ int fk_parse_size(const char *opt, const char *s, size_t lo, size_t hi,
   char *end;
   errno = 0;
   if (*s == '-' || *s == '+' || *s == ' ' || *s == '\0') {
-    fk_cli_error("%s '%s' is not a whole number", opt, s);
+    message_error("%s '%s' is not a whole number", opt, s);
     return -1;
   }
   unsigned long long v = strtoull(s, &end, 10);
   if (*end != '\0') {
-    fk_cli_error("%s '%s' is not a whole number", opt, s);
+    message_error("%s '%s' is not a whole number", opt, s);
     return -1;
   }
   if (errno == ERANGE || v < lo || v > hi) {
-    fk_cli_error("%s '%s' is outside [%zu, %zu]", opt, s, lo, hi);
+    message_error("%s '%s' is outside [%zu, %zu]", opt, s, lo, hi);
     return -1;
   }
   *out = (size_t)v;
@@ -62,13 +48,13 @@ int fk_parse_size(const char *opt, const char *s, size_t lo, size_t hi,
 int fk_parse_range(const char *opt, const char *s, double *t0, double *t1) {
   const char *colon = strchr(s, ':');
   if (!colon) {
-    fk_cli_error("%s '%s' is not of the form T0:T1", opt, s);
+    message_error("%s '%s' is not of the form T0:T1", opt, s);
     return -1;
   }
   char first[128];
   size_t len = (size_t)(colon - s);
   if (len >= sizeof first) {
-    fk_cli_error("%s '%s' is too long", opt, s);
+    message_error("%s '%s' is too long", opt, s);
     return -1;
   }
   memcpy(first, s, len);
@@ -77,12 +63,12 @@ int fk_parse_range(const char *opt, const char *s, double *t0, double *t1) {
   if (fk_parse_double(opt, first, &a) || fk_parse_double(opt, colon + 1, &b))
     return -1;
   if (!(a < b)) {
-    fk_cli_error("%s '%s' is %s: T0 must be below T1", opt, s,
+    message_error("%s '%s' is %s: T0 must be below T1", opt, s,
                  a == b ? "empty" : "reversed");
     return -1;
   }
   if (!isfinite(b - a)) {
-    fk_cli_error("%s '%s' is too wide to sample", opt, s);
+    message_error("%s '%s' is too wide to sample", opt, s);
     return -1;
   }
   *t0 = a;
@@ -92,7 +78,7 @@ int fk_parse_range(const char *opt, const char *s, double *t0, double *t1) {
 
 const char *fk_option_value(int argc, char **argv, int *i) {
   if (*i + 1 >= argc) {
-    fk_cli_error("option %s needs a value", argv[*i]);
+    message_error("option %s needs a value", argv[*i]);
     return NULL;
   }
   return argv[++*i];
@@ -104,7 +90,7 @@ int fk_cli_parse_list(const char *opt, const char *s, double *out, int n) {
   int k;
   size_t len = strlen(s);
   if (len >= sizeof buf) {
-    fk_cli_error("%s '%.40s...' is too long", opt, s);
+    message_error("%s '%.40s...' is too long", opt, s);
     return -1;
   }
   for (k = 0; k < n; k++) {
@@ -113,11 +99,11 @@ int fk_cli_parse_list(const char *opt, const char *s, double *out, int n) {
     if (k == n - 1 && comma) {
       int count = n + 1;
       for (comma = strchr(comma + 1, ','); comma; comma = strchr(comma + 1, ',')) count++;
-      fk_cli_error("%s '%s' has %d numbers, want %d (comma-separated)", opt, s, count, n);
+      message_error("%s '%s' has %d numbers, want %d (comma-separated)", opt, s, count, n);
       return -1;
     }
     if (k < n - 1 && !comma) {
-      fk_cli_error("%s '%s' has %d number%s, want %d (comma-separated)", opt, s, k + 1,
+      message_error("%s '%s' has %d number%s, want %d (comma-separated)", opt, s, k + 1,
                    k ? "s" : "", n);
       return -1;
     }

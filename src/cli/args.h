@@ -5,16 +5,14 @@
 
 #include <stddef.h>
 
+#include "message.h" /* message_error: every refusal's one line */
+
 /* Exit statuses of every command (zstd's convention). */
 enum { FK_EXIT_OK = 0, FK_EXIT_FAILURE = 1, FK_EXIT_USAGE = 2 };
 
 /* 1 if an argument after the command is --help or -h. */
 int fk_cli_wants_help(int argc, char **argv);
 
-/* The running command's name for messages, e.g. "analyze". */
-void fk_cli_set_command(const char *name);
-/* Print "frenetkit CMD: <message>\n" to stderr. */
-void fk_cli_error(const char *fmt, ...);
 
 /* A finite double: no trailing text, no NaN, no infinity, no overflow. */
 int fk_parse_double(const char *opt, const char *s, double *out);

@@ -4,7 +4,7 @@
 
 #include "args.h"
 #include "frenetkit/attitude.h"
-#include "frenetkit/geo.h"
+#include "frenetkit/geo/geo.h"
 #include "frenetkit/mat3.h"
 #include "frenetkit/vec3.h"
 
@@ -27,7 +27,7 @@ int fk_add_attitude_arrays(fk_analysis *a, const fk_vec3 *up, const fk_vec3 *lef
   fk_vec3 *body = phi ? malloc(3 * n * sizeof *body) : NULL;
   unsigned char *lock = body ? malloc(n) : NULL;
   if (!lock) {
-    fk_cli_error("cannot allocate the attitude arrays");
+    message_error("cannot allocate the attitude arrays");
     free(body);
     return -1;
   }
@@ -35,7 +35,7 @@ int fk_add_attitude_arrays(fk_analysis *a, const fk_vec3 *up, const fk_vec3 *lef
   for (size_t i = 0; i < n; i++) {
     fk_mat3 A;
     if (axes(f->point[i], &A, ctx)) {
-      fk_cli_error("no local vertical at sample %zu", i);
+      message_error("no local vertical at sample %zu", i);
       free(body);
       free(lock);
       return -1;
@@ -57,7 +57,7 @@ int fk_add_attitude_arrays(fk_analysis *a, const fk_vec3 *up, const fk_vec3 *lef
   free(body);
   free(lock);
   if (st != FK_OK && st != FK_EDEGENERATE) {
-    fk_cli_error("attitude: %s", fk_status_str(st));
+    message_error("attitude: %s", fk_status_str(st));
     return -1;
   }
   const double deg = 180.0 / FK_PI;

@@ -7,14 +7,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aircraft_path.h"
+#include "frenetkit/geo/aircraft_path.h"
 #include "analysis.h"
 #include "args.h"
 #include "attitude_arrays.h"
 #include "commands.h"
 #include "frenetkit/attitude.h"
 #include "frenetkit/frames.h"
-#include "frenetkit/geo.h"
+#include "frenetkit/geo/geo.h"
 #include "frenetkit/rider.h"
 #include "frenetkit/sample_diff.h"
 #include "frenetkit/vec3.h"
@@ -86,7 +86,7 @@ static int parse_options(int argc, char **argv, options *o) {
     if (!strcmp(a, "--speed")) {
       if (!(v = fk_option_value(argc, argv, &i)) || fk_parse_double(a, v, &o->speed)) return -1;
       if (!(o->speed >= FK_AIRCRAFT_SPEED_MIN && o->speed <= FK_AIRCRAFT_SPEED_MAX)) {
-        fk_cli_error("--speed '%s' is outside [%g, %g] m/s", v, FK_AIRCRAFT_SPEED_MIN,
+        message_error("--speed '%s' is outside [%g, %g] m/s", v, FK_AIRCRAFT_SPEED_MIN,
                      FK_AIRCRAFT_SPEED_MAX);
         return -1;
       }
@@ -97,7 +97,7 @@ static int parse_options(int argc, char **argv, options *o) {
           fk_parse_size(a, v, 100, FK_FRAMES_MAX_SAMPLES, &o->n))
         return -1;
     } else {
-      fk_cli_error("unknown option '%s' (try 'frenetkit aircraft --help')", a);
+      message_error("unknown option '%s' (try 'frenetkit aircraft --help')", a);
       return -1;
     }
   }
@@ -131,7 +131,7 @@ static int measure(const fk_analysis *a, const fk_aircraft_path *p, const fk_vec
     if (!strcmp(name, "roll")) roll = data;
   }
   if (!heading || !pitch || !roll) {
-    fk_cli_error("internal: no attitude arrays");
+    message_error("internal: no attitude arrays");
     return -1;
   }
   const double dt = f->t[1] - f->t[0], margin = (double)(r->half_window + 1) * dt;
@@ -142,12 +142,12 @@ static int measure(const fk_analysis *a, const fk_aircraft_path *p, const fk_vec
     if (f->t[i] < s->t0 + margin || f->t[i] > s->t1 - margin) continue;
     fk_attitude at;
     if (fk_attitude_from_frame(f->T[i], left[i], up[i], &at) < 0) {
-      fk_cli_error("the body frame at t = %.17g is not a rotation", f->t[i]);
+      message_error("the body frame at t = %.17g is not a rotation", f->t[i]);
       return -1;
     }
     fk_mat3 R;
     if (fk_geo_enu_reverse(p->runway, f->point[i], NULL, NULL, NULL, &R) != FK_OK) {
-      fk_cli_error("no local vertical at t = %.17g: %s", f->t[i], fk_geo_error());
+      message_error("no local vertical at t = %.17g: %s", f->t[i], fk_geo_error());
       return -1;
     }
     seg_result *g = &r->seg[k];
@@ -169,7 +169,7 @@ static int measure(const fk_analysis *a, const fk_aircraft_path *p, const fk_vec
     if (!r->seg[k].samples && !isnan(p->seg[k].phi)) {
       /* interior samples need dt <= T / (2 (half window + 1) + 1) */
       double need = p->t_end * (double)(2 * r->half_window + 3) / (p->seg[k].t1 - p->seg[k].t0);
-      fk_cli_error("-n %zu leaves no sample inside the %s segment (%.4g s long): use -n %.0f or "
+      message_error("-n %zu leaves no sample inside the %s segment (%.4g s long): use -n %.0f or "
                    "more", f->n, p->seg[k].name, p->seg[k].t1 - p->seg[k].t0, ceil(need) + 1);
       return -1;
     }
@@ -177,7 +177,7 @@ static int measure(const fk_analysis *a, const fk_aircraft_path *p, const fk_vec
   if (fk_geo_enu_reverse(p->runway, r->end, &r->end_lat, &r->end_lon, &r->end_h, NULL) != FK_OK ||
       fk_geo_inverse(FK_GEO_GEODESIC, r->end_lat, r->end_lon, FK_PARIS_LAT, FK_PARIS_LON,
                      &r->end_distance, NULL, NULL) != FK_OK) {
-    fk_cli_error("the end point: %s", fk_geo_error());
+    message_error("the end point: %s", fk_geo_error());
     return -1;
   }
   return 0;
@@ -187,7 +187,7 @@ static void json_angles(FILE *o, const double *v) {
   fputc('[', o);
   for (int j = 0; j < 3; j++) {
     if (j) fputs(", ", o);
-    fk_json_num(o, v[j]); /* NaN: null, "varies" */
+    json_num(o, v[j]); /* NaN: null, "varies" */
   }
   fputc(']', o);
 }
@@ -206,7 +206,7 @@ static void section_json(FILE *o, const void *ctx) {
   fprintf(o, "    \"cruise\": {\"height\": %.17g, \"azimuth\": %.17g, \"length\": %.17g},\n",
           p->cruise_height, p->cruise_azimuth, p->cruise_length);
   fprintf(o, "    \"end\": {\"t\": %.17g, \"point\": ", p->t_end);
-  fk_json_vec(o, r->end);
+  json_vec(o, r->end);
   fprintf(o, ", \"lat\": %.17g, \"lon\": %.17g, \"h\": %.17g, \"distance_to_paris\": %.17g},\n",
           r->end_lat, r->end_lon, r->end_h, r->end_distance);
   fputs("    \"segments\": [", o);
@@ -217,7 +217,7 @@ static void section_json(FILE *o, const void *ctx) {
     if (k == FK_AIRCRAFT_TURN) want[0] = NAN;
     fprintf(o, "%s\n      {\"name\": \"%s\", \"t0\": %.17g, \"t1\": %.17g, \"start\": ", k ? "," : "",
             s->name, s->t0, s->t1);
-    fk_json_vec(o, p->start[k]);
+    json_vec(o, p->start[k]);
     fputs(", \"angles\": ", o);
     json_angles(o, want);
     fprintf(o, ",%s \"interior_samples\": %zu", k == FK_AIRCRAFT_TURN ? " \"heading\": \"prescribed\"," : "",
@@ -234,7 +234,7 @@ static void section_json(FILE *o, const void *ctx) {
     fputs(", \"max_deviation_local\": ", o);
     json_angles(o, dl);
     fputs(", \"frame_rotation_max\": ", o);
-    fk_json_num(o, g->samples ? g->rotation : NAN);
+    json_num(o, g->samples ? g->rotation : NAN);
     fputc('}', o);
   }
   fputs("\n    ]}", o);
@@ -279,7 +279,7 @@ int fk_cmd_aircraft(int argc, char **argv) {
   report_ctx rep = {0};
   char err[256];
   if (fk_aircraft_path_init(&path, o.speed, FK_STANDARD_GRAVITY, err, sizeof err)) {
-    fk_cli_error("%s", err);
+    message_error("%s", err);
     fk_aircraft_path_free(&path);
     return FK_EXIT_FAILURE;
   }
@@ -290,7 +290,7 @@ int fk_cmd_aircraft(int argc, char **argv) {
   fk_rider_cli rider;
   fk_rider_cli_init(&rider);
   if (!t || !p) {
-    fk_cli_error("cannot allocate %zu samples", o.n);
+    message_error("cannot allocate %zu samples", o.n);
     memset(&a, 0, sizeof a);
     goto done;
   }

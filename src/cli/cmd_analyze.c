@@ -54,7 +54,7 @@ static int parse_options(int argc, char **argv, options *o) {
     if (!used) used = fk_rider_option(&o->rider, argc, argv, &i);
     if (used < 0) return -1;
     if (!used) {
-      fk_cli_error("unknown option '%s' (try 'frenetkit analyze --help')", argv[i]);
+      message_error("unknown option '%s' (try 'frenetkit analyze --help')", argv[i]);
       return -1;
     }
   }
@@ -78,7 +78,7 @@ static int add_limits(const options *o, fk_report *r) {
                      FK_LIMIT_ROWS, r->limits) != FK_OK ||
       fk_limit_loop_lift(o->c.curve->alpha, o->c.ctx, o->a.order, *L, 4000,
                          &r->loop_lift_closed, &r->loop_max_gap) != FK_OK) {
-    fk_cli_error("%s: the frame cannot be computed far along the curve", o->c.curve->name);
+    message_error("%s: the frame cannot be computed far along the curve", o->c.curve->name);
     return -1;
   }
   r->has_limits = 1;

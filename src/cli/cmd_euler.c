@@ -69,7 +69,7 @@ static int parse_options(int argc, char **argv, options *o) {
     if (!strcmp(a, "--seq")) {
       if (!(v = fk_option_value(argc, argv, &i))) return -1;
       if (fk_euler_seq_parse(v, &o->seq)) {
-        fk_cli_error("--seq '%s' is not one of xyz xzy yxz yzx zxy zyx xyx xzx yxy "
+        message_error("--seq '%s' is not one of xyz xzy yxz yzx zxy zyx xyx xzx yxy "
                      "yzy zxz zyz", v);
         return -1;
       }
@@ -89,11 +89,11 @@ static int parse_options(int argc, char **argv, options *o) {
     else if (!strcmp(a, "--matrix")) k = IN_MATRIX, n = 9;
     else if (!strcmp(a, "--quat")) k = IN_QUAT, n = 4;
     else {
-      fk_cli_error("unknown option '%s' (try 'frenetkit euler --help')", a);
+      message_error("unknown option '%s' (try 'frenetkit euler --help')", a);
       return -1;
     }
     if (o->kind != IN_NONE) {
-      fk_cli_error("%s: only one of --deg, --rad, --matrix, --quat may be given "
+      message_error("%s: only one of --deg, --rad, --matrix, --quat may be given "
                    "(already %s)", a, o->input_opt);
       return -1;
     }
@@ -104,11 +104,11 @@ static int parse_options(int argc, char **argv, options *o) {
     o->input_value = v;
   }
   if (!o->have_seq) {
-    fk_cli_error("no --seq given (e.g. --seq zyx; try 'frenetkit euler --help')");
+    message_error("no --seq given (e.g. --seq zyx; try 'frenetkit euler --help')");
     return -1;
   }
   if (o->kind == IN_NONE) {
-    fk_cli_error("no input: give one of --deg, --rad, --matrix, --quat");
+    message_error("no input: give one of --deg, --rad, --matrix, --quat");
     return -1;
   }
   return 0;
@@ -183,7 +183,7 @@ static int inverse(const options *o) {
     for (k = 0; k < 9; k++) R.m[k / 3][k % 3] = o->v[k];
     so3 = fk_so3_residual(R);
     if (!(so3 <= FK_EULER_CLI_SO3_TOL)) {
-      fk_cli_error("--matrix is not a rotation: its distance from SO(3) (max of "
+      message_error("--matrix is not a rotation: its distance from SO(3) (max of "
                    "|R^T R - I| and |det R - 1|) is %.3g, above the tolerance %.0e",
                    so3, FK_EULER_CLI_SO3_TOL);
       return FK_EXIT_FAILURE;
@@ -191,14 +191,14 @@ static int inverse(const options *o) {
   } else {
     fk_quat q = fk_quat_make(o->v[0], o->v[1], o->v[2], o->v[3]);
     if (!(fk_quat_norm(q) > 0)) {
-      fk_cli_error("--quat '%s' has norm 0: it represents no rotation", o->input_value);
+      message_error("--quat '%s' has norm 0: it represents no rotation", o->input_value);
       return FK_EXIT_FAILURE;
     }
     R = fk_quat_to_mat3(q);
   }
   lock = fk_euler_from_mat3(o->seq, o->frame, R, ang);
   if (lock < 0) { /* cannot happen for finite, checked input */
-    fk_cli_error("the decomposition failed");
+    message_error("the decomposition failed");
     return FK_EXIT_FAILURE;
   }
   recon = fk_mat3_max_abs(fk_mat3_sub(fk_euler_to_mat3(o->seq, o->frame, ang), R));

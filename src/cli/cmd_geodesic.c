@@ -11,7 +11,7 @@
 #include "attitude_arrays.h"
 #include "commands.h"
 #include "frenetkit/frames.h"
-#include "frenetkit/geo.h"
+#include "frenetkit/geo/geo.h"
 #include "frenetkit/mat3.h"
 #include "frenetkit/vec3.h"
 
@@ -64,7 +64,7 @@ static const char *kind_word(fk_geo_kind k) { return k == FK_GEO_RHUMB ? "rhumb"
 static int parse_point(const char *opt, const char *s, double ll[2]) {
   if (fk_cli_parse_list(opt, s, ll, 2)) return -1;
   if (ll[0] < -90 || ll[0] > 90) {
-    fk_cli_error("%s '%s': latitude %.17g is outside [-90, 90]", opt, s, ll[0]);
+    message_error("%s '%s': latitude %.17g is outside [-90, 90]", opt, s, ll[0]);
     return -1;
   }
   return 0;
@@ -88,13 +88,13 @@ static int parse_options(int argc, char **argv, options *o) {
     } else if (!strcmp(a, "--height")) {
       if (!(v = fk_option_value(argc, argv, &i)) || fk_parse_double(a, v, &o->height)) return -1;
       if (!(fabs(o->height) < 1e7)) {
-        fk_cli_error("--height '%s' is not below 1e7 m in size", v);
+        message_error("--height '%s' is not below 1e7 m in size", v);
         return -1;
       }
     } else if (!strcmp(a, "--frame")) {
       if (!(v = fk_option_value(argc, argv, &i))) return -1;
       if (strcmp(v, "ecef") && strcmp(v, "enu")) {
-        fk_cli_error("--frame '%s' is not ecef or enu", v);
+        message_error("--frame '%s' is not ecef or enu", v);
         return -1;
       }
       o->ecef = !strcmp(v, "ecef");
@@ -103,12 +103,12 @@ static int parse_options(int argc, char **argv, options *o) {
           fk_parse_size(a, v, 2, FK_FRAMES_MAX_SAMPLES, &o->n))
         return -1;
     } else {
-      fk_cli_error("unknown option '%s' (try 'frenetkit %s --help')", a, kind_word(o->kind));
+      message_error("unknown option '%s' (try 'frenetkit %s --help')", a, kind_word(o->kind));
       return -1;
     }
   }
   if (!o->from_s || !o->to_s) {
-    fk_cli_error("%s is missing (try 'frenetkit %s --help')", o->from_s ? "--to" : "--from",
+    message_error("%s is missing (try 'frenetkit %s --help')", o->from_s ? "--to" : "--from",
                  kind_word(o->kind));
     return -1;
   }
@@ -130,7 +130,7 @@ static int measure(fk_analysis *a, const fk_geo_path *p, measured *m) {
   int geodesic = m->o->kind == FK_GEO_GEODESIC;
   double *dev = fk_vtk_poly_array_f64(a->poly, geodesic ? "normal_angle" : "azimuth_deviation", 1);
   if (!dev) {
-    fk_cli_error("cannot allocate the %s array", geodesic ? "normal_angle" : "azimuth_deviation");
+    message_error("cannot allocate the %s array", geodesic ? "normal_angle" : "azimuth_deviation");
     return -1;
   }
   size_t worst = f->n;
@@ -139,7 +139,7 @@ static int measure(fk_analysis *a, const fk_geo_path *p, measured *m) {
     fk_mat3 R;
     dev[i] = 0;
     if (fk_geo_path_local_axes(p, f->point[i], &R) != FK_OK) {
-      fk_cli_error("no local vertical at sample %zu: %s", i, fk_geo_error());
+      message_error("no local vertical at sample %zu: %s", i, fk_geo_error());
       return -1;
     }
     if (geodesic) {
@@ -175,20 +175,20 @@ static void section_json(FILE *o, const void *ctx) {
   const options *op = m->o;
   fprintf(o, "\"from\": [%.17g, %.17g],\n  \"to\": [%.17g, %.17g],\n  \"height\": ", op->from[0],
           op->from[1], op->to[0], op->to[1]);
-  fk_json_num(o, op->height);
+  json_num(o, op->height);
   fprintf(o, ",\n  \"frame\": \"%s\",\n  \"length\": ", op->ecef ? "ecef" : "enu");
-  fk_json_num(o, m->length);
+  json_num(o, m->length);
   fputs(",\n  \"azimuths\": [", o);
-  fk_json_num(o, m->azi1);
+  json_num(o, m->azi1);
   fputs(", ", o);
-  fk_json_num(o, m->azi2);
+  json_num(o, m->azi2);
   fprintf(o, "],\n  \"%s\": {\"value\": ",
           op->kind == FK_GEO_GEODESIC ? "normal_angle_max" : "azimuth_deviation_max");
-  fk_json_num(o, m->max);
+  json_num(o, m->max);
   fputs(", \"s\": ", o);
-  fk_json_num(o, m->at_s);
+  json_num(o, m->at_s);
   fputs(", \"bound\": ", o);
-  fk_json_num(o, m->bound);
+  json_num(o, m->bound);
   fputs("}", o);
 }
 
@@ -224,7 +224,7 @@ static int run(fk_geo_kind kind, int argc, char **argv) {
   if ((!o.ecef && fk_geo_enu_create(o.from[0], o.from[1], o.height, &enu) != FK_OK) ||
       fk_geo_path_create(kind, o.from[0], o.from[1], o.to[0], o.to[1], o.height, enu, &path) !=
           FK_OK) {
-    fk_cli_error("--from '%s' --to '%s': %s", o.from_s, o.to_s, fk_geo_error());
+    message_error("--from '%s' --to '%s': %s", o.from_s, o.to_s, fk_geo_error());
     fk_geo_enu_free(enu);
     return FK_EXIT_USAGE;
   }

@@ -20,7 +20,7 @@ int fk_cmd_list(int argc, char **argv) {
            "with their defaults, its default range and its period.");
       return FK_EXIT_OK;
     }
-    fk_cli_error("unknown option '%s'", argv[i]);
+    message_error("unknown option '%s'", argv[i]);
     return FK_EXIT_USAGE;
   }
   for (int i = 0; i < fk_catalog_count(); i++) {

@@ -67,7 +67,7 @@ static int parse_vec(const char *what, const char *s, fk_vec3 *w) {
  * scaling, which it avoids, so norm is finite). */
 static int need_nonzero(const char *op, const char *s, fk_quat q) {
   if (!(fk_quat_norm(q) > 0)) {
-    fk_cli_error("%s: quaternion '%s' has norm 0: it has no inverse and represents "
+    message_error("%s: quaternion '%s' has norm 0: it has no inverse and represents "
                  "no rotation", op, s);
     return -1;
   }
@@ -90,17 +90,17 @@ int fk_cmd_quat(int argc, char **argv) {
     if (!strcmp(a, "--json")) {
       json = 1;
     } else if (a[0] == '-' && a[1] == '-') {
-      fk_cli_error("unknown option '%s' (try 'frenetkit quat --help')", a);
+      message_error("unknown option '%s' (try 'frenetkit quat --help')", a);
       return FK_EXIT_USAGE;
     } else if (nargs < (int)(sizeof args / sizeof args[0])) {
       args[nargs++] = a;
     } else {
-      fk_cli_error("too many arguments (at most %d)", (int)(sizeof args / sizeof args[0]));
+      message_error("too many arguments (at most %d)", (int)(sizeof args / sizeof args[0]));
       return FK_EXIT_USAGE;
     }
   }
   if (nargs == 0) {
-    fk_cli_error("no operation given (try 'frenetkit quat --help')");
+    message_error("no operation given (try 'frenetkit quat --help')");
     return FK_EXIT_USAGE;
   }
   op = args[0];
@@ -110,11 +110,11 @@ int fk_cmd_quat(int argc, char **argv) {
     want = 1;
   else if (!strcmp(op, "rotate") || !strcmp(op, "from-axis-angle")) want = 2;
   else {
-    fk_cli_error("unknown operation '%s' (try 'frenetkit quat --help')", op);
+    message_error("unknown operation '%s' (try 'frenetkit quat --help')", op);
     return FK_EXIT_USAGE;
   }
   if ((want > 0 && nargs - 1 != want) || (want < 0 && nargs - 1 < -want)) {
-    fk_cli_error("%s takes %s%d argument%s, got %d", op, want < 0 ? "at least " : "",
+    message_error("%s takes %s%d argument%s, got %d", op, want < 0 ? "at least " : "",
                  want < 0 ? -want : want, (want == 1 ? "" : "s"), nargs - 1);
     return FK_EXIT_USAGE;
   }
@@ -126,7 +126,7 @@ int fk_cmd_quat(int argc, char **argv) {
         fk_parse_double("from-axis-angle: angle", args[2], &deg))
       return FK_EXIT_USAGE;
     if (!(fk_vec3_norm(axis) > 0)) {
-      fk_cli_error("from-axis-angle: axis '%s' is zero: it has no direction", args[1]);
+      message_error("from-axis-angle: axis '%s' is zero: it has no direction", args[1]);
       return FK_EXIT_FAILURE;
     }
     r = fk_quat_from_axis_angle(axis, deg * (FK_PI / 180));

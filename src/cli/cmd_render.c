@@ -65,14 +65,14 @@ static int parse(int argc, char **argv, render_options *o) {
     } else if (!strcmp(a, "--png")) {
       if (!(v = fk_option_value(argc, argv, &i))) return FK_EXIT_USAGE;
       if (!*v) {
-        fk_cli_error("--png '' names no file");
+        message_error("--png '' names no file");
         return FK_EXIT_USAGE;
       }
       o->png = v;
     } else if (!strcmp(a, "--size")) {
       if (!(v = fk_option_value(argc, argv, &i))) return FK_EXIT_USAGE;
       if (parse_wxh(v, &o->width, &o->height)) {
-        fk_cli_error("--size '%s' is not WxH with W and H whole numbers in %d..%d", v,
+        message_error("--size '%s' is not WxH with W and H whole numbers in %d..%d", v,
                      SIZE_MIN, SIZE_MAX);
         return FK_EXIT_USAGE;
       }
@@ -83,21 +83,21 @@ static int parse(int argc, char **argv, render_options *o) {
         return FK_EXIT_USAGE;
       frames_given = 1;
     } else if (a[0] == '-' && a[1]) {
-      fk_cli_error("unknown option '%s'", a);
+      message_error("unknown option '%s'", a);
       return FK_EXIT_USAGE;
     } else if (o->target) {
-      fk_cli_error("one DIR/NAME only ('%s' and '%s')", o->target, a);
+      message_error("one DIR/NAME only ('%s' and '%s')", o->target, a);
       return FK_EXIT_USAGE;
     } else {
       o->target = a;
     }
   }
   if (!o->target) {
-    fk_cli_error("which analysis? (frenetkit render DIR/NAME; see --help)");
+    message_error("which analysis? (frenetkit render DIR/NAME; see --help)");
     return FK_EXIT_USAGE;
   }
   if (frames_given && !o->movie) {
-    fk_cli_error("--frames needs --movie");
+    message_error("--frames needs --movie");
     return FK_EXIT_USAGE;
   }
   return 1;
@@ -128,11 +128,11 @@ static int split(const char *target, char *dir, char *name, size_t size) {
                 : snprintf(dir, size, ".");
   const char *base = slash ? slash + 1 : target;
   if (n < 0 || (size_t)n >= size || (size_t)snprintf(name, size, "%s", base) >= size) {
-    fk_cli_error("'%s': path too long", target);
+    message_error("'%s': path too long", target);
     return -1;
   }
   if (!*base) {
-    fk_cli_error("'%s' names a folder, not an analysis (DIR/NAME)", target);
+    message_error("'%s' names a folder, not an analysis (DIR/NAME)", target);
     return -1;
   }
   return 0;
@@ -165,7 +165,7 @@ static int run(char *const *argv) {
   fflush(stderr);
   pid_t pid = fork();
   if (pid < 0) {
-    fk_cli_error("cannot start %s: %s", argv[0], strerror(errno));
+    message_error("cannot start %s: %s", argv[0], strerror(errno));
     return -1;
   }
   if (pid == 0) {
@@ -177,11 +177,11 @@ static int run(char *const *argv) {
   int status;
   while (waitpid(pid, &status, 0) < 0)
     if (errno != EINTR) {
-      fk_cli_error("waiting for %s: %s", argv[0], strerror(errno));
+      message_error("waiting for %s: %s", argv[0], strerror(errno));
       return -1;
     }
   if (WIFSIGNALED(status)) {
-    fk_cli_error("%s was killed by signal %d", argv[0], WTERMSIG(status));
+    message_error("%s was killed by signal %d", argv[0], WTERMSIG(status));
     return -1;
   }
   return WEXITSTATUS(status);
@@ -204,32 +204,32 @@ int fk_cmd_render(int argc, char **argv) {
   if (split(o.target, dir, name, sizeof dir)) return FK_EXIT_FAILURE;
   if ((size_t)snprintf(scene, sizeof scene, "%s_scene.py", o.target) >= sizeof scene ||
       stat(scene, &st) != 0 || !S_ISREG(st.st_mode)) {
-    fk_cli_error("no scene '%s' (analyze, track, geodesic, rhumb and aircraft write it: "
+    message_error("no scene '%s' (analyze, track, geodesic, rhumb and aircraft write it: "
                  "frenetkit analyze CURVE -o DIR)", scene);
     return FK_EXIT_FAILURE;
   }
   if (find_on_path("pvbatch", pvbatch, sizeof pvbatch)) {
-    fk_cli_error("pvbatch not found on PATH (Debian: apt-get install paraview python3-paraview)");
+    message_error("pvbatch not found on PATH (Debian: apt-get install paraview python3-paraview)");
     return FK_EXIT_FAILURE;
   }
   const char *display = getenv("DISPLAY");
   int headless = !display || !*display;
   if (headless && find_on_path("xvfb-run", xvfb, sizeof xvfb)) {
-    fk_cli_error("no DISPLAY and xvfb-run not found on PATH (Debian: apt-get install xvfb)");
+    message_error("no DISPLAY and xvfb-run not found on PATH (Debian: apt-get install xvfb)");
     return FK_EXIT_FAILURE;
   }
   if (o.png) {
     if (split(o.png, png_dir, png_name, sizeof png_dir)) return FK_EXIT_FAILURE;
   } else if ((size_t)snprintf(png_dir, sizeof png_dir, "%s", dir) >= sizeof png_dir ||
              (size_t)snprintf(png_name, sizeof png_name, "%s.png", name) >= sizeof png_name) {
-    fk_cli_error("'%s': path too long", o.target);
+    message_error("'%s': path too long", o.target);
     return FK_EXIT_FAILURE;
   }
   if ((size_t)snprintf(chart, sizeof chart, "%s_chart.png", name) >= sizeof chart ||
       (size_t)snprintf(movie, sizeof movie, "%s/%s_movie", dir, name) >= sizeof movie ||
       (size_t)snprintf(movie_tmp, sizeof movie_tmp, "%s/.%s_movie.partial.%ld", dir, name,
                        (long)getpid()) >= sizeof movie_tmp) {
-    fk_cli_error("'%s': path too long", o.target);
+    message_error("'%s': path too long", o.target);
     return FK_EXIT_FAILURE;
   }
   fk_outset set = {0};
@@ -238,7 +238,7 @@ int fk_cmd_render(int argc, char **argv) {
       !(chart_tmp = fk_outset_add(&set, dir, chart)))
     return FK_EXIT_FAILURE;
   if (o.movie && mkdir(movie_tmp, 0777) != 0) {
-    fk_cli_error("cannot create '%s': %s", movie_tmp, strerror(errno));
+    message_error("cannot create '%s': %s", movie_tmp, strerror(errno));
     return FK_EXIT_FAILURE;
   }
   snprintf(size_w, sizeof size_w, "%ld", o.width);
@@ -277,15 +277,15 @@ int fk_cmd_render(int argc, char **argv) {
   rc = FK_EXIT_FAILURE;
   if (status != 0) {
     if (status > 0)
-      fk_cli_error("pvbatch failed on '%s' (exit status %d)", scene, status);
+      message_error("pvbatch failed on '%s' (exit status %d)", scene, status);
     goto done;
   }
   if (stat(png_tmp, &st) != 0 || stat(chart_tmp, &st) != 0) {
-    fk_cli_error("pvbatch succeeded on '%s' but wrote no picture", scene);
+    message_error("pvbatch succeeded on '%s' but wrote no picture", scene);
     goto done;
   }
   if (o.movie && remove_movie_dir(movie) != 0) {
-    fk_cli_error("cannot replace '%s': %s (only frame_NNNN.png files are removed)", movie,
+    message_error("cannot replace '%s': %s (only frame_NNNN.png files are removed)", movie,
                  strerror(errno));
     goto done;
   }
@@ -294,7 +294,7 @@ int fk_cmd_render(int argc, char **argv) {
   for (int i = 0; i < staged; i++) printf("wrote %s\n", set.final_path[i]);
   if (o.movie) {
     if (rename(movie_tmp, movie) != 0) {
-      fk_cli_error("cannot rename to '%s': %s", movie, strerror(errno));
+      message_error("cannot rename to '%s': %s", movie, strerror(errno));
       goto done;
     }
     printf("wrote %s/frame_0000.png .. frame_%04zu.png\n", movie, o.frames - 1);

@@ -49,7 +49,7 @@ static int write_json(const char *path, const fk_curve_options *o, const fk_rotc
                       int closed, int lift_defined, double max_norm, const fk_outset *out) {
   FILE *f = fopen(path, "w");
   if (!f) {
-    fk_cli_error("cannot create '%s': %s", path, strerror(errno));
+    message_error("cannot create '%s': %s", path, strerror(errno));
     return -1;
   }
   fprintf(f, "{\n  \"curve\": \"%s\",\n  \"params\": {", o->curve->name);
@@ -66,7 +66,7 @@ static int write_json(const char *path, const fk_curve_options *o, const fk_rotc
   fputs("]\n}\n", f);
   int bad = ferror(f);
   if (fclose(f) != 0 || bad) {
-    fk_cli_error("cannot write '%s'", path);
+    message_error("cannot write '%s'", path);
     return -1;
   }
   return 0;
@@ -94,24 +94,24 @@ int fk_cmd_rotation_curve(int argc, char **argv) {
     int shared = fk_curve_option(&o, argc, argv, &i);
     if (shared < 0) return FK_EXIT_USAGE;
     if (shared == 0) {
-      fk_cli_error("unknown option '%s' (try 'frenetkit rotation-curve --help')", argv[i]);
+      message_error("unknown option '%s' (try 'frenetkit rotation-curve --help')", argv[i]);
       return FK_EXIT_USAGE;
     }
   }
   double max_norm;
   if (fk_rotcurve_check_ball(o.curve, o.params, o.t0, o.t1, o.n, &max_norm) != FK_OK) {
     if (isfinite(max_norm))
-      fk_cli_error("%s leaves the ball B3(pi): |alpha| reaches %.6g > pi on [%.17g, %.17g]",
+      message_error("%s leaves the ball B3(pi): |alpha| reaches %.6g > pi on [%.17g, %.17g]",
                    o.curve->name, max_norm, o.t0, o.t1);
     else
-      fk_cli_error("%s is not finite with these parameters on [%.17g, %.17g]", o.curve->name,
+      message_error("%s is not finite with these parameters on [%.17g, %.17g]", o.curve->name,
                    o.t0, o.t1);
     return FK_EXIT_USAGE;
   }
   fk_rotcurve r;
   fk_status st = fk_rotcurve_sample(o.curve->alpha, o.params, o.t0, o.t1, o.n, &r);
   if (st != FK_OK) {
-    fk_cli_error("%s: %s", o.curve->name, fk_status_str(st));
+    message_error("%s: %s", o.curve->name, fk_status_str(st));
     return FK_EXIT_FAILURE;
   }
   const int closed = fk_rotcurve_closed(&r, CLOSED_TOL);

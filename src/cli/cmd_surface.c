@@ -5,7 +5,7 @@
 #include "args.h"
 #include "commands.h"
 #include "frenetkit/rotation_curve.h"
-#include "frenetkit/rotation_vtp.h"
+#include "frenetkit/vtk/rotation_vtp.h"
 #include "frenetkit/surface.h"
 #include "outset.h"
 #include "output_options.h"
@@ -34,7 +34,7 @@ static int parse_grid(const char *s, size_t *nu, size_t *nv) {
   char first[32];
   size_t len = comma ? (size_t)(comma - s) : 0;
   if (!comma || len == 0 || len >= sizeof first) {
-    fk_cli_error("-n '%s' is not of the form NU,NV", s);
+    message_error("-n '%s' is not of the form NU,NV", s);
     return -1;
   }
   memcpy(first, s, len);
@@ -64,17 +64,17 @@ int fk_cmd_surface(int argc, char **argv) {
       if (!(v = fk_option_value(argc, argv, &i))) return FK_EXIT_USAGE;
       *(!strcmp(a, "--rotation") ? &rot : &curve) = v;
     } else if (a[0] == '-') {
-      fk_cli_error("unknown option '%s' (try 'frenetkit surface --help')", a);
+      message_error("unknown option '%s' (try 'frenetkit surface --help')", a);
       return FK_EXIT_USAGE;
     } else if (!named) {
       named = a;
     } else {
-      fk_cli_error("more than one surface named ('%s' and '%s')", named, a);
+      message_error("more than one surface named ('%s' and '%s')", named, a);
       return FK_EXIT_USAGE;
     }
   }
   if (!named == !(rot && curve) || (!!rot != !!curve)) {
-    fk_cli_error("name a surface, or give both --rotation and --curve (try --help)");
+    message_error("name a surface, or give both --rotation and --curve (try --help)");
     return FK_EXIT_USAGE;
   }
   fk_surface s;
@@ -83,14 +83,14 @@ int fk_cmd_surface(int argc, char **argv) {
   if (named) {
     st = (fk_status)fk_surface_named(named, &s, nu, nv);
     if (st == FK_EINVAL) {
-      fk_cli_error("unknown surface '%s' (see 'frenetkit surface --list')", named);
+      message_error("unknown surface '%s' (see 'frenetkit surface --list')", named);
       return FK_EXIT_USAGE;
     }
     snprintf(label, sizeof label, "%s", named);
   } else {
     const fk_curve *g = fk_rotation_catalog_find(rot), *b = fk_catalog_find(curve);
     if (!g || !b) {
-      fk_cli_error("unknown %s '%s'", g ? "curve" : "rotation curve", g ? curve : rot);
+      message_error("unknown %s '%s'", g ? "curve" : "rotation curve", g ? curve : rot);
       return FK_EXIT_USAGE;
     }
     double gp[FK_CURVE_MAX_PARAMS], bp[FK_CURVE_MAX_PARAMS];
@@ -100,7 +100,7 @@ int fk_cmd_surface(int argc, char **argv) {
     snprintf(label, sizeof label, "%s_%s", rot, curve);
   }
   if (st != FK_OK) {
-    fk_cli_error("%s: %s", label, fk_status_str(st));
+    message_error("%s: %s", label, fk_status_str(st));
     return FK_EXIT_FAILURE;
   }
   fk_outset out = {0};

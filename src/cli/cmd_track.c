@@ -33,10 +33,10 @@
 #include "args.h"
 #include "attitude_arrays.h"
 #include "commands.h"
-#include "frenetkit/geo.h"
+#include "frenetkit/geo/geo.h"
 #include "frenetkit/sample_diff.h"
 #include "frenetkit/track_fixes.h"
-#include "frenetkit/track_table.h"
+#include "frenetkit/io/track_table.h"
 #include "frenetkit/vec3.h"
 #include "rider_arrays.h"
 #include "track_input.h"
@@ -161,7 +161,7 @@ static int parse_smooth(const char *v, fk_sample_opts *s) {
 
 static int parse_options(int argc, char **argv, options *o) {
   if (argc < 2 || argv[1][0] == '-') {
-    fk_cli_error("no track given: the first argument is its file (try 'frenetkit track --help')");
+    message_error("no track given: the first argument is its file (try 'frenetkit track --help')");
     return -1;
   }
   o->path = argv[1];
@@ -184,37 +184,37 @@ static int parse_options(int argc, char **argv, options *o) {
       o->gpx = !strcmp(v, "gpx");
       if (o->gpx) o->format = FK_TRACK_AUTO;
       else if (fk_track_format_parse(v, &o->format)) {
-        fk_cli_error("--format '%s' is not one of auto, xyz, geodetic, nl2, gpx", v);
+        message_error("--format '%s' is not one of auto, xyz, geodetic, nl2, gpx", v);
         return -1;
       }
     } else if (!strcmp(a, "--origin")) {
       if (!(v = fk_option_value(argc, argv, &i)) || fk_cli_parse_list(a, v, o->origin, 3))
         return -1;
       if (!(fabs(o->origin[0]) <= 90)) {
-        fk_cli_error("--origin '%s': latitude %g is outside [-90, 90]", v, o->origin[0]);
+        message_error("--origin '%s': latitude %g is outside [-90, 90]", v, o->origin[0]);
         return -1;
       }
       o->have_origin = 1;
     } else if (!strcmp(a, "--parameter")) {
       if (!(v = fk_option_value(argc, argv, &i))) return -1;
       if (fk_track_parameter_parse(v, &o->parameter)) {
-        fk_cli_error("--parameter '%s' is not one of auto, time, arclength", v);
+        message_error("--parameter '%s' is not one of auto, time, arclength", v);
         return -1;
       }
     } else if (!strcmp(a, "--closed") || !strcmp(a, "--open")) {
       const int want = a[2] == 'c' ? 1 : -1;
       if (o->closed == -want) {
-        fk_cli_error("--closed and --open exclude each other");
+        message_error("--closed and --open exclude each other");
         return -1;
       }
       o->closed = want;
     } else if (!strcmp(a, "--smooth")) {
       if (!(v = fk_option_value(argc, argv, &i)) || parse_smooth(v, &o->smooth)) {
-        if (v) fk_cli_error("--smooth '%s' is not auto, none or a number of samples", v);
+        if (v) message_error("--smooth '%s' is not auto, none or a number of samples", v);
         return -1;
       }
     } else {
-      fk_cli_error("unknown option '%s' (try 'frenetkit track --help')", a);
+      message_error("unknown option '%s' (try 'frenetkit track --help')", a);
       return -1;
     }
   }
@@ -277,16 +277,16 @@ static int clean(track_curve *c) {
   const char *path = c->o->path;
   fk_status st = fk_track_fixes_apply(&c->tab, c->o->parameter, &c->fixes);
   if (st == FK_ENONFINITE) {
-    fk_cli_error("%s:%ld: a coordinate or time is not finite", path, c->fixes.bad_line);
+    message_error("%s:%ld: a coordinate or time is not finite", path, c->fixes.bad_line);
     return -1;
   }
   if (st != FK_OK) {
     char why[256];
     time_reason(&c->fixes, why, sizeof why);
     if (c->fixes.bad_line > 0)
-      fk_cli_error("%s:%ld: --parameter time: %s", path, c->fixes.bad_line, why);
+      message_error("%s:%ld: --parameter time: %s", path, c->fixes.bad_line, why);
     else
-      fk_cli_error("%s: --parameter time: %s", c->label, why);
+      message_error("%s: --parameter time: %s", c->label, why);
     return -1;
   }
   return 0;
@@ -297,7 +297,7 @@ static int clean(track_curve *c) {
 static int enough(const track_curve *c, size_t min_points) {
   const size_t n = c->tab.n - (c->closed && c->tab.n ? 1 : 0);
   if (n >= min_points) return 0;
-  fk_cli_error("%s: %zu point%s%s, at least %zu needed", c->label, n, n == 1 ? "" : "s",
+  message_error("%s: %zu point%s%s, at least %zu needed", c->label, n, n == 1 ? "" : "s",
                c->fixes.n_in > n ? " left after merging and dropping" : "", min_points);
   return -1;
 }
@@ -309,7 +309,7 @@ static int make_enu(const options *o, const fk_track_table *first, fk_geo_enu **
   origin[1] = o->have_origin ? o->origin[1] : first->p[0].y;
   origin[2] = o->have_origin ? o->origin[2] : first->p[0].z;
   if (fk_geo_enu_create(origin[0], origin[1], origin[2], enu) != FK_OK) {
-    fk_cli_error("--origin: %s", fk_geo_error());
+    message_error("--origin: %s", fk_geo_error());
     return -1;
   }
   return 0;
@@ -320,7 +320,7 @@ static int to_enu(const char *path, const fk_geo_enu *enu, fk_track_table *tab) 
   for (size_t i = 0; i < tab->n; i++) {
     fk_vec3 g = tab->p[i];
     if (fk_geo_enu_forward(enu, g.x, g.y, g.z, &tab->p[i], NULL) != FK_OK) {
-      fk_cli_error("%s:%ld: %s", path, tab->line[i], fk_geo_error());
+      message_error("%s:%ld: %s", path, tab->line[i], fk_geo_error());
       return -1;
     }
   }
@@ -458,7 +458,7 @@ static int close_track(track_curve *c, size_t min_points) {
     free(t);
     free(d);
     free(bs);
-    fk_cli_error("out of memory");
+    message_error("out of memory");
     return -1;
   }
   const int timed = c->fixes.parameter == FK_TRACK_PARAMETER_TIME;
@@ -496,7 +496,7 @@ static int close_track(track_curve *c, size_t min_points) {
     tab->up = grow(tab->up, sizeof *tab->up, n, &ok);
     tab->line = grow(tab->line, sizeof *tab->line, n, &ok);
     if (!ok) {
-      fk_cli_error("out of memory");
+      message_error("out of memory");
       return -1;
     }
     last = n;
@@ -516,12 +516,12 @@ static int fit_error(const track_curve *c, fk_status st, size_t min_points) {
   const char *path = c->o->path;
   size_t i = c->info.bad_index, n = c->tab.n;
   if (st == FK_EINVAL && i < n)
-    fk_cli_error("%s:%ld: the parameter does not increase", path, c->tab.line[i]);
+    message_error("%s:%ld: the parameter does not increase", path, c->tab.line[i]);
   else if (st == FK_EINVAL)
-    fk_cli_error("%s: %zu points are too few for the window (at least %zu)", c->label, n,
+    message_error("%s: %zu points are too few for the window (at least %zu)", c->label, n,
                  min_points);
   else if (st == FK_ENONFINITE && i < n)
-    fk_cli_error("%s:%ld: not finite", path, c->tab.line[i]);
+    message_error("%s:%ld: not finite", path, c->tab.line[i]);
   else
     fk_analysis_status_error(st, c->label, 0, n);
   return -1;
@@ -544,7 +544,7 @@ static int fit(track_curve *c, size_t min_points) {
   double *t = malloc(n * sizeof *t), *t2 = NULL;
   int rc = -1;
   if (!t) {
-    fk_cli_error("out of memory");
+    message_error("out of memory");
     return -1;
   }
   fk_status st;
@@ -560,7 +560,7 @@ static int fit(track_curve *c, size_t min_points) {
   } else {
     size_t bad = chords(tab->p, n, t);
     if (bad) {
-      fk_cli_error("%s:%ld: the chord from line %ld is too short to advance the arc length "
+      message_error("%s:%ld: the chord from line %ld is too short to advance the arc length "
                    "(%.3g m at %.17g m)", c->o->path, tab->line[bad], tab->line[bad - 1],
                    fk_vec3_dist(tab->p[bad], tab->p[bad - 1]), t[bad - 1]);
       goto done;
@@ -575,7 +575,7 @@ static int fit(track_curve *c, size_t min_points) {
   if (st != FK_OK && st != FK_EDEGENERATE) goto fail;
   if (c->fixes.parameter != FK_TRACK_PARAMETER_TIME && c->info.smoothed) {
     if (!(t2 = malloc(n * sizeof *t2))) {
-      fk_cli_error("out of memory");
+      message_error("out of memory");
       goto done;
     }
     size_t bad = chords(c->a.frames.point, n, t2);
@@ -625,7 +625,7 @@ static void track_json(FILE *f, const void *ctx) {
           format_name(c), c->tab.n - (size_t)c->appended, r->n_in);
   fprintf(f, "\"parameter\": \"%s\", \"parameter_asked\": \"%s\", \"time_stamps\": ",
           c->parameter, fk_track_parameter_name(c->o->parameter));
-  fk_json_str(f, fk_track_time_state_text(r->time));
+  json_str(f, fk_track_time_state_text(r->time));
   if (c->smooth.order == FK_SAMPLE_ORDER_AUTO) fputs(", \"order\": \"auto\"", f);
   else fprintf(f, ", \"order\": %d", c->smooth.order);
   fprintf(f, ", \"orders_used\": {\"2\": %zu, \"4\": %zu, \"6\": %zu, \"8\": %zu}",
@@ -633,7 +633,7 @@ static void track_json(FILE *f, const void *ctx) {
           c->info.order_count[4]);
   fprintf(f, ", \"half_window\": %ld, \"smoothed\": %s, \"noise\": ", c->info.half_window,
           c->info.smoothed ? "true" : "false");
-  fk_json_vec(f, c->info.noise);
+  json_vec(f, c->info.noise);
   fputs(", \"time_origin\": ", f);
   if (isnan(c->time_origin)) {
     fputs("null", f);
@@ -643,12 +643,12 @@ static void track_json(FILE *f, const void *ctx) {
     fprintf(f, "{\"seconds\": %.17g, \"utc\": \"%s\"}", c->time_origin, iso);
   }
   fputs(", \"quantum\": ", f);
-  fk_json_vec(f, c->quantum);
+  json_vec(f, c->quantum);
   fputs(", \"rounding\": ", f);
-  fk_json_vec(f, c->smooth.half_quantum);
+  json_vec(f, c->smooth.half_quantum);
   if (c->tab.format == FK_TRACK_GEODETIC) {
     fputs(", \"origin\": ", f);
-    fk_json_vec(f, (fk_vec3){c->origin[0], c->origin[1], c->origin[2]});
+    json_vec(f, (fk_vec3){c->origin[0], c->origin[1], c->origin[2]});
   }
   if (c->in->gpx) {
     const fk_track_piece *p = &c->in->piece[c->index];
@@ -659,22 +659,22 @@ static void track_json(FILE *f, const void *ctx) {
     if (p->kind == FK_GPX_TRACK) fprintf(f, "%zu", p->part + 1);
     else fputs("null", f);
     fputs(", \"name\": ", f);
-    if (p->name) fk_json_str(f, p->name);
+    if (p->name) json_str(f, p->name);
     else fputs("null", f);
     fputc('}', f);
   }
   fprintf(f, ", \"closed\": %s, \"closed_by\": ", c->closed ? "true" : "false");
-  if (c->closed_by) fk_json_str(f, c->closed_by);
+  if (c->closed_by) json_str(f, c->closed_by);
   else fputs("null", f);
   fprintf(f, ", \"last_repeats_first\": %s, \"ends_apart\": ",
           c->last_repeats ? "true" : "false");
-  fk_json_num(f, c->ends_apart);
+  json_num(f, c->ends_apart);
   fputs(", \"ends_noise_bound\": ", f);
-  fk_json_num(f, c->ends_noise);
+  json_num(f, c->ends_noise);
   fputs(", \"median_chord\": ", f);
-  fk_json_num(f, c->median_chord);
+  json_num(f, c->median_chord);
   fputs(", \"period\": ", f);
-  if (c->closed) fk_json_num(f, c->smooth.period);
+  if (c->closed) json_num(f, c->smooth.period);
   else fputs("null", f);
   fputs(", \"fixes\": {", f);
   json_event(f, "repeated", r->repeated);
@@ -689,7 +689,7 @@ static void track_json(FILE *f, const void *ctx) {
   fputs(", ", f);
   json_event(f, "time_backwards", r->backwards);
   fprintf(f, ", \"flat\": %s, \"time_equal\": ", r->flat ? "true" : "false");
-  fk_json_num(f, r->time_equal);
+  json_num(f, r->time_equal);
   fputs("}}", f);
 }
 
@@ -840,7 +840,7 @@ int fk_cmd_track(int argc, char **argv) {
   size_t min_points = fk_sample_min_points(&o.smooth);
   if (fk_track_input_read(o.path, o.gpx, o.format, min_points, &in)) goto done;
   if (!(cs = calloc(in.n, sizeof *cs))) {
-    fk_cli_error("out of memory");
+    message_error("out of memory");
     goto done;
   }
   /* Read and clean every curve before any is computed: a bad fix anywhere
@@ -879,7 +879,7 @@ int fk_cmd_track(int argc, char **argv) {
      * joins only, where the higher orders' bias bounds do not hold */
     if (!o.order_given && enu) c->smooth.order = 2;
     if (c->tab.n && rounding_bound(enu, &c->tab, c->quantum, &c->smooth.half_quantum)) {
-      fk_cli_error("%s:%ld: %s", o.path, c->tab.line[0], fk_geo_error());
+      message_error("%s:%ld: %s", o.path, c->tab.line[0], fk_geo_error());
       goto done;
     }
     if ((enu && to_enu(o.path, enu, &c->tab)) ||

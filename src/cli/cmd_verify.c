@@ -1,12 +1,12 @@
 /* cmd_verify.c -- `frenetkit verify`: run the registry of chapter 23's
- * computable claims (verify/verify.h) and print a table or JSON. */
+ * computable claims (src/chapter/claims/claims.h) and print a table or JSON. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "args.h"
 #include "commands.h"
-#include "verify/verify.h"
+#include "claims.h"
 
 #define DEFAULT_SEED 23u      /* the chapter's number; any value will do */
 #define DEFAULT_TRIALS 1000u  /* ~0.1 s for the whole table */
@@ -61,7 +61,7 @@ static int parse_options(int argc, char **argv, options *o) {
     } else if (!strcmp(a, "--only")) {
       if (!(s = fk_option_value(argc, argv, &i))) return -1;
       if (!(o->only = fk_verify_find(s))) {
-        fk_cli_error("--only '%s' is not a claim id (try 'frenetkit verify --list')", s);
+        message_error("--only '%s' is not a claim id (try 'frenetkit verify --list')", s);
         return -1;
       }
     } else if (!strcmp(a, "--seed")) {
@@ -74,7 +74,7 @@ static int parse_options(int argc, char **argv, options *o) {
           fk_parse_size(a, s, 1, MAX_TRIALS, &o->ctx.trials))
         return -1;
     } else {
-      fk_cli_error("unknown option '%s' (try 'frenetkit verify --help')", a);
+      message_error("unknown option '%s' (try 'frenetkit verify --help')", a);
       return -1;
     }
   }

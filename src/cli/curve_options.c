@@ -28,13 +28,13 @@ int fk_curve_options_init(fk_curve_options *o, int argc, char **argv,
   o->n = 1000;
   fk_output_options_init(&o->out, NULL);
   if (argc < 2 || argv[1][0] == '-') {
-    fk_cli_error("no curve given: the first argument names it (try 'frenetkit %s --help')",
+    message_error("no curve given: the first argument names it (try 'frenetkit %s --help')",
                  argv[0]);
     return -1;
   }
   if (allow_formulas && (ends_with(argv[1], ".fkc") || !strcmp(argv[1], "expr"))) {
     if (!(o->expr = fk_expr_curve_create())) {
-      fk_cli_error("out of memory");
+      message_error("out of memory");
       return -1;
     }
     o->ctx = o->expr;
@@ -45,7 +45,7 @@ int fk_curve_options_init(fk_curve_options *o, int argc, char **argv,
     }
     if (fk_expr_curve_load(o->expr, argv[1]) != FK_OK ||
         fk_fill_curve(o->expr, &o->expr_curve) != FK_OK) {
-      fk_cli_error("%s", fk_expr_curve_error(o->expr));
+      message_error("%s", fk_expr_curve_error(o->expr));
       return -1;
     }
     o->curve = &o->expr_curve;
@@ -55,7 +55,7 @@ int fk_curve_options_init(fk_curve_options *o, int argc, char **argv,
   }
   o->curve = find(argv[1]);
   if (!o->curve) {
-    fk_cli_error("unknown curve '%s' (see '%s')", argv[1], list_hint);
+    message_error("unknown curve '%s' (see '%s')", argv[1], list_hint);
     return -1;
   }
   o->ctx = o->params;
@@ -70,17 +70,17 @@ int fk_curve_options_finish(fk_curve_options *o) {
     static const char *const axis[3] = {"--x", "--y", "--z"};
     for (int k = 0; k < 3; k++)
       if (!o->formula[k]) {
-        fk_cli_error("expr needs %s (and --x, --y, --z all three)", axis[k]);
+        message_error("expr needs %s (and --x, --y, --z all three)", axis[k]);
         return -1;
       }
     if (!o->range_given) {
-      fk_cli_error("expr needs --range T0:T1");
+      message_error("expr needs --range T0:T1");
       return -1;
     }
     if (fk_expr_curve_set(o->expr, o->formula[0], o->formula[1], o->formula[2]) != FK_OK ||
         fk_expr_curve_set_range(o->expr, o->t0, o->t1) != FK_OK ||
         fk_fill_curve(o->expr, &o->expr_curve) != FK_OK) {
-      fk_cli_error("%s", fk_expr_curve_error(o->expr));
+      message_error("%s", fk_expr_curve_error(o->expr));
       return -1;
     }
     o->curve = &o->expr_curve;
@@ -88,7 +88,7 @@ int fk_curve_options_finish(fk_curve_options *o) {
     return 0;
   }
   if (fk_expr_curve_set_params(o->expr, o->params) != FK_OK) {
-    fk_cli_error("%s", fk_expr_curve_error(o->expr));
+    message_error("%s", fk_expr_curve_error(o->expr));
     return -1;
   }
   return 0;
@@ -104,7 +104,7 @@ static int parse_param(fk_curve_options *o, const char *s) {
   char name[64];
   size_t len = eq ? (size_t)(eq - s) : 0;
   if (!eq || len == 0 || len >= sizeof name) {
-    fk_cli_error("-p '%s' is not of the form NAME=VALUE", s);
+    message_error("-p '%s' is not of the form NAME=VALUE", s);
     return -1;
   }
   memcpy(name, s, len);
@@ -113,14 +113,14 @@ static int parse_param(fk_curve_options *o, const char *s) {
     double v;
     if (fk_parse_double(s, eq + 1, &v)) return -1;
     if (fk_expr_curve_define(o->expr, name, v, NULL) != FK_OK) {
-      fk_cli_error("-p '%s': %s", s, fk_expr_curve_error(o->expr));
+      message_error("-p '%s': %s", s, fk_expr_curve_error(o->expr));
       return -1;
     }
     return 0;
   }
   int k = fk_curve_param_index(o->curve, name);
   if (k < 0) {
-    fk_cli_error("curve '%s' has no parameter '%s'", o->curve->name, name);
+    message_error("curve '%s' has no parameter '%s'", o->curve->name, name);
     return -1;
   }
   return fk_parse_double(s, eq + 1, &o->params[k]);

@@ -6,7 +6,7 @@
 #include <stddef.h>
 
 #include "frenetkit/curve.h"
-#include "frenetkit/expr_curve.h"
+#include "frenetkit/expr/expr_curve.h"
 #include "output_options.h"
 
 typedef struct fk_curve_options {

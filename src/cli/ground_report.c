@@ -71,7 +71,7 @@ int fk_ground_report_compute(const struct fk_rider_cli *r, fk_ground_report *g) 
   if (!x || !skip) {
     free(x);
     free(skip);
-    fk_cli_error("out of memory for the ground report");
+    message_error("out of memory for the ground report");
     return -1;
   }
   double *e = x + n;
@@ -128,10 +128,10 @@ static void json_where(FILE *o, const struct fk_rider_cli *r, size_t i) {
   lat_lon(r, i, &lat, &lon);
   if (i < f->n) fprintf(o, "\"sample\": %zu", i);
   else fputs("\"sample\": null", o);
-  fputs(", \"t\": ", o); fk_json_num(o, i < f->n ? f->t[i] : NAN);
-  fputs(", \"arclength\": ", o); fk_json_num(o, i < f->n ? f->arclength[i] : NAN);
-  fputs(", \"lat\": ", o); fk_json_num(o, lat);
-  fputs(", \"lon\": ", o); fk_json_num(o, lon);
+  fputs(", \"t\": ", o); json_num(o, i < f->n ? f->t[i] : NAN);
+  fputs(", \"arclength\": ", o); json_num(o, i < f->n ? f->arclength[i] : NAN);
+  fputs(", \"lat\": ", o); json_num(o, lat);
+  fputs(", \"lon\": ", o); json_num(o, lon);
 }
 
 /* " at t = 12.30 s, s = 456.7 m (47.376900, 8.541700)"; the time only
@@ -150,9 +150,9 @@ static void print_where(FILE *o, const struct fk_rider_cli *r, size_t i) {
 
 static void json_extreme(FILE *o, const char *key, fk_extreme x, const struct fk_rider_cli *r) {
   fprintf(o, "\"%s\": {\"value\": ", key);
-  fk_json_num(o, x.value);
-  fputs(", \"error\": ", o); fk_json_num(o, x.error);
-  fputs(", \"bound\": ", o); fk_json_num(o, x.bound);
+  json_num(o, x.value);
+  fputs(", \"error\": ", o); json_num(o, x.error);
+  fputs(", \"bound\": ", o); json_num(o, x.bound);
   fprintf(o, ", \"could_exceed\": %zu, ", x.could_exceed);
   json_where(o, r, x.sample);
   fputc('}', o);
@@ -178,9 +178,9 @@ static largest largest_of(fk_extreme hi, fk_extreme lo) {
 
 static void json_largest(FILE *o, const char *key, largest l, const struct fk_rider_cli *r) {
   fprintf(o, "\"%s\": {\"value\": ", key);
-  fk_json_num(o, l.x.value);
-  fputs(", \"error\": ", o); fk_json_num(o, l.x.error);
-  fputs(", \"bound\": ", o); fk_json_num(o, l.bound); /* null: unbounded */
+  json_num(o, l.x.value);
+  fputs(", \"error\": ", o); json_num(o, l.x.error);
+  fputs(", \"bound\": ", o); json_num(o, l.bound); /* null: unbounded */
   fprintf(o, ", \"decided\": %s, ", l.decided ? "true" : "false");
   json_where(o, r, l.x.sample);
   fputc('}', o);
@@ -241,17 +241,17 @@ static void json_stops(FILE *o, const fk_ground_report *g) {
     lat_lon(g->r, (s.a + s.b) / 2, &lat, &lon);
     fprintf(o, "%s\n      {\"first_sample\": %zu, \"last_sample\": %zu, \"t_first\": ",
             k ? "," : "", s.a, s.b);
-    fk_json_num(o, f->t[s.a]);
-    fputs(", \"t_last\": ", o); fk_json_num(o, f->t[s.b]);
-    fputs(", \"start\": {\"value\": ", o); fk_json_num(o, s.start);
-    fputs(", \"error\": ", o); fk_json_num(o, s.start_err);
-    fputs("}, \"duration\": {\"value\": ", o); fk_json_num(o, s.dur);
-    fputs(", \"error\": ", o); fk_json_num(o, s.dur_err);
+    json_num(o, f->t[s.a]);
+    fputs(", \"t_last\": ", o); json_num(o, f->t[s.b]);
+    fputs(", \"start\": {\"value\": ", o); json_num(o, s.start);
+    fputs(", \"error\": ", o); json_num(o, s.start_err);
+    fputs("}, \"duration\": {\"value\": ", o); json_num(o, s.dur);
+    fputs(", \"error\": ", o); json_num(o, s.dur_err);
     fprintf(o, "}, \"at_start\": %s, \"at_end\": %s, \"arclength\": ",
             s.a == 0 ? "true" : "false", s.b + 1 == f->n ? "true" : "false");
-    fk_json_num(o, f->arclength[s.a]);
-    fputs(", \"lat\": ", o); fk_json_num(o, lat);
-    fputs(", \"lon\": ", o); fk_json_num(o, lon);
+    json_num(o, f->arclength[s.a]);
+    fputs(", \"lat\": ", o); json_num(o, lat);
+    fputs(", \"lon\": ", o); json_num(o, lon);
     fputc('}', o);
   }
   fputs(g->stops ? "\n    ]" : "]", o);
@@ -267,25 +267,25 @@ void fk_ground_report_json(FILE *o, const void *ctx) {
   const double R = have ? 1 / k.value : NAN;
   fputs("\"ground\": {\n    \"speed\": {", o);
   json_extreme(o, "max", g->speed_max, r);
-  fputs(", \"mean\": {\"value\": ", o); fk_json_num(o, g->speed_mean);
-  fputs(", \"error\": ", o); fk_json_num(o, g->speed_mean_error);
+  fputs(", \"mean\": {\"value\": ", o); json_num(o, g->speed_mean);
+  fputs(", \"error\": ", o); json_num(o, g->speed_mean_error);
   fprintf(o, "}, \"moving_samples\": %zu, \"has_bar\": %s},\n    \"grade_percent\": {",
           g->moving, g->speed_has_bar ? "true" : "false");
   json_extreme(o, "max", g->grade_max, r);
   fputs(", ", o);
   json_extreme(o, "min", g->grade_min, r);
   fputs("},\n    \"tightest_radius\": {\"radius\": ", o);
-  fk_json_num(o, R);
+  json_num(o, R);
   fputs(", \"error\": ", o);
-  fk_json_num(o, have ? k.error / (k.value * (k.value - k.error)) : NAN);
+  json_num(o, have ? k.error / (k.value * (k.value - k.error)) : NAN);
   fputs(", \"range\": [", o);
-  fk_json_num(o, have ? 1 / (k.value + k.error) : NAN);
+  json_num(o, have ? 1 / (k.value + k.error) : NAN);
   fputs(", ", o);
-  fk_json_num(o, have ? 1 / (k.value - k.error) : NAN);
-  fputs("], \"curvature\": ", o); fk_json_num(o, k.value);
-  fputs(", \"curvature_error\": ", o); fk_json_num(o, k.error);
+  json_num(o, have ? 1 / (k.value - k.error) : NAN);
+  fputs("], \"curvature\": ", o); json_num(o, k.value);
+  fputs(", \"curvature_error\": ", o); json_num(o, k.error);
   fputs(", \"smallest_possible\": ", o);
-  fk_json_num(o, have ? 1 / k.bound : NAN); /* bound finite: resolved samples only */
+  json_num(o, have ? 1 / k.bound : NAN); /* bound finite: resolved samples only */
   fprintf(o, ", \"could_be_tighter\": %zu, \"resolved_samples\": %zu, ", k.could_exceed,
           g->resolved);
   json_where(o, r, k.sample);

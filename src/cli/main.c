@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "args.h"
+#include "progress.h"
 #include "commands.h"
 
 static const char usage[] =
@@ -46,6 +47,7 @@ static const struct { const char *name; int (*run)(int, char **); } commands[] =
 };
 
 int main(int argc, char **argv) {
+  message_hook(fk_progress_erase); /* a message gets a line of its own */
   if (argc < 2) {
     fputs(usage, stderr);
     return FK_EXIT_USAGE;
@@ -60,9 +62,9 @@ int main(int argc, char **argv) {
   }
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
     if (!strcmp(argv[1], commands[i].name)) {
-      fk_cli_set_command(commands[i].name);
+      message_command(commands[i].name);
       return commands[i].run(argc - 1, argv + 1);
     }
-  fk_cli_error("unknown command '%s' (try 'frenetkit --help')", argv[1]);
+  message_error("unknown command '%s' (try 'frenetkit --help')", argv[1]);
   return FK_EXIT_USAGE;
 }

@@ -20,7 +20,7 @@ int fk_output_option(fk_output_options *o, int argc, char **argv, int *i) {
   if (!strcmp(a, "-o")) {
     if (!(v = fk_option_value(argc, argv, i))) return -1;
     if (!*v) {
-      fk_cli_error("-o '' names no folder");
+      message_error("-o '' names no folder");
       return -1;
     }
     o->dir = v;
@@ -29,7 +29,7 @@ int fk_output_option(fk_output_options *o, int argc, char **argv, int *i) {
   if (!strcmp(a, "--name")) {
     if (!(v = fk_option_value(argc, argv, i))) return -1;
     if (!*v || strchr(v, '/')) {
-      fk_cli_error("--name '%s' must be a non-empty file name without '/'", v);
+      message_error("--name '%s' must be a non-empty file name without '/'", v);
       return -1;
     }
     o->name = v;
@@ -38,7 +38,7 @@ int fk_output_option(fk_output_options *o, int argc, char **argv, int *i) {
   if (!strcmp(a, "--compression")) {
     if (!(v = fk_option_value(argc, argv, i))) return -1;
     if (fk_vtk_compression_parse(v, &o->compression) != FK_VTK_OK) {
-      fk_cli_error("--compression '%s' is not one of none, zlib, lz4, lzma", v);
+      message_error("--compression '%s' is not one of none, zlib, lz4, lzma", v);
       return -1;
     }
     return 1;

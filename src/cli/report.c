@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "args.h"
+#include "json.h"
 
 /* The range of a value with bars over the regular samples: the extremes
  * that the bars cannot overturn (checks.h, fk_extreme: min and max are
@@ -28,38 +29,15 @@ static range regular_range(const fk_frames *f, const double *v, const double *e)
   return r;
 }
 
-/* A JSON number: NaN and infinities (no frame anywhere) become null. */
-void fk_json_num(FILE *o, double v) {
-  if (isfinite(v)) fprintf(o, "%.17g", v);
-  else fputs("null", o);
-}
-
-void fk_json_vec(FILE *o, fk_vec3 v) {
-  fputc('[', o); fk_json_num(o, v.x); fputs(", ", o); fk_json_num(o, v.y);
-  fputs(", ", o); fk_json_num(o, v.z); fputc(']', o);
-}
-
-void fk_json_str(FILE *o, const char *s) {
-  fputc('"', o);
-  for (; *s; s++) {
-    unsigned char c = (unsigned char)*s;
-    if (c == '"' || c == '\\') fprintf(o, "\\%c", c);
-    else if (c < 0x20) fprintf(o, "\\u%04x", c);
-    else fputc(c, o);
-  }
-  fputc('"', o);
-}
-
-
 /* min, max, max_error (null where no regular sample is verified), the
  * bounds of the true extremes (null: unbounded, an unverified sample) and
  * the number of unverified samples. */
 static void range_obj(FILE *o, const char *key, range r) {
-  fprintf(o, "  \"%s\": {\"min\": ", key); fk_json_num(o, r.lo.value);
-  fputs(", \"max\": ", o); fk_json_num(o, r.hi.value);
-  fputs(", \"max_error\": ", o); fk_json_num(o, isfinite(r.hi.value) ? r.max_error : NAN);
-  fputs(", \"min_bound\": ", o); fk_json_num(o, r.lo.bound);
-  fputs(", \"max_bound\": ", o); fk_json_num(o, r.hi.bound);
+  fprintf(o, "  \"%s\": {\"min\": ", key); json_num(o, r.lo.value);
+  fputs(", \"max\": ", o); json_num(o, r.hi.value);
+  fputs(", \"max_error\": ", o); json_num(o, isfinite(r.hi.value) ? r.max_error : NAN);
+  fputs(", \"min_bound\": ", o); json_num(o, r.lo.bound);
+  fputs(", \"max_bound\": ", o); json_num(o, r.hi.bound);
   fprintf(o, ", \"unverified\": %zu},\n", r.unverified);
 }
 
@@ -72,7 +50,7 @@ static const char *step_mode_name(fk_step_mode m) {
 
 int fk_report_add_section(fk_report *r, fk_report_section s) {
   if (r->nsections == FK_REPORT_SECTIONS) {
-    fk_cli_error("internal: more than %d report sections", FK_REPORT_SECTIONS);
+    message_error("internal: more than %d report sections", FK_REPORT_SECTIONS);
     return -1;
   }
   r->sections[r->nsections++] = s;
@@ -82,37 +60,37 @@ int fk_report_add_section(fk_report *r, fk_report_section s) {
 int fk_report_write_json(const fk_report *r, const char *path) {
   FILE *o = fopen(path, "w");
   if (!o) {
-    fk_cli_error("cannot create '%s': %s", path, strerror(errno));
+    message_error("cannot create '%s': %s", path, strerror(errno));
     return -1;
   }
   const fk_frames *f = r->frames;
   fputs("{\n  \"curve\": ", o);
-  fk_json_str(o, r->curve->name);
+  json_str(o, r->curve->name);
   if (r->source) {
     fputs(",\n  \"source\": ", o);
-    fk_json_str(o, r->source);
+    json_str(o, r->source);
   }
   fputs(",\n  \"params\": {", o);
   for (int i = 0; i < r->curve->nparams; i++) {
     fprintf(o, "%s\"%s\": ", i ? ", " : "", r->curve->params[i].name);
-    fk_json_num(o, r->params[i]);
+    json_num(o, r->params[i]);
   }
-  fputs("},\n  \"range\": [", o); fk_json_num(o, r->t0); fputs(", ", o); fk_json_num(o, r->t1);
+  fputs("},\n  \"range\": [", o); json_num(o, r->t0); fputs(", ", o); json_num(o, r->t1);
   fprintf(o, "],\n  \"samples\": %zu,\n  \"order\": %d,\n  \"step\": ", f->n, f->order);
-  fk_json_num(o, f->step);
+  json_num(o, f->step);
   fprintf(o, ",\n  \"step_mode\": \"%s\",\n", step_mode_name(f->step_mode));
   range_obj(o, "curvature", regular_range(f, f->curvature, f->curvature_error));
   range_obj(o, "torsion", regular_range(f, f->torsion, f->torsion_error));
-  fputs("  \"so3_residual_max\": ", o); fk_json_num(o, f->so3_residual_max);
+  fputs("  \"so3_residual_max\": ", o); json_num(o, f->so3_residual_max);
   fputs(",\n  \"closure\": {\"frame_gap\": ", o);
-  if (r->closure.frame_defined) fk_json_num(o, r->closure.frame_gap); else fputs("null", o);
-  fputs(", \"point_gap\": ", o); fk_json_vec(o, r->closure.point_gap);
+  if (r->closure.frame_defined) json_num(o, r->closure.frame_gap); else fputs("null", o);
+  fputs(", \"point_gap\": ", o); json_vec(o, r->closure.point_gap);
   fprintf(o, ", \"rotation_closed\": %s},\n", r->closure.rotation_closed ? "true" : "false");
   fputs("  \"max_step_angle\": ", o);
-  fk_json_num(o, r->closure.max_step);
+  json_num(o, r->closure.max_step);
   /* null when infinite: a bar is not finite, the turn is unknown */
   fputs(",\n  \"max_turn_between_samples\": ", o);
-  fk_json_num(o, r->closure.max_turn);
+  json_num(o, r->closure.max_turn);
   fprintf(o, ",\n  \"lift_closed\": %s,\n",
           !r->closure.rotation_closed || !r->closure.lift_defined ? "null"
           : r->closure.lift_closed                                 ? "true"
@@ -121,12 +99,12 @@ int fk_report_write_json(const fk_report *r, const char *path) {
           f->unverified_count);
   if (r->rmf) {
     fputs(",\n  \"rmf\": {\"holonomy\": ", o);
-    fk_json_num(o, r->rmf->holonomy); /* null where the tangent does not return */
+    json_num(o, r->rmf->holonomy); /* null where the tangent does not return */
     fprintf(o, "},\n  \"inflections\": {\"count\": %zu, \"list\": [", r->rmf->ninflections);
     for (size_t k = 0; k < r->rmf->ninflections && k < FK_REPORT_INFLECTIONS; k++) {
       const fk_inflection *w = &r->rmf->inflections[k];
       fprintf(o, "%s{\"t\": ", k ? ", " : "");
-      fk_json_num(o, w->t);
+      json_num(o, w->t);
       fprintf(o, ", \"first\": %zu, \"last\": %zu, \"kind\": \"%s\"}", w->first, w->last,
               w->flip > 0 ? "flip" : w->flip == 0 ? "touch" : "end");
     }
@@ -135,24 +113,24 @@ int fk_report_write_json(const fk_report *r, const char *path) {
   if (r->has_limits) {
     const fk_mat3 *L = &r->curve->limit_frame;
     fputs(",\n  \"limits\": {\n    \"N\": ", o);
-    fk_json_vec(o, (fk_vec3){L->m[0][1], L->m[1][1], L->m[2][1]});
+    json_vec(o, (fk_vec3){L->m[0][1], L->m[1][1], L->m[2][1]});
     fputs(",\n    \"B\": ", o);
-    fk_json_vec(o, (fk_vec3){L->m[0][2], L->m[1][2], L->m[2][2]});
+    json_vec(o, (fk_vec3){L->m[0][2], L->m[1][2], L->m[2][2]});
     fputs(",\n    \"table\": [\n", o);
     for (int i = 0; i < FK_LIMIT_ROWS; i++) {
       const fk_limit_row *w = &r->limits[i];
-      fputs("      {\"t\": ", o); fk_json_num(o, w->t);
-      fputs(", \"dN\": ", o); fk_json_num(o, w->dN);
-      fputs(", \"dB\": ", o); fk_json_num(o, w->dB);
-      fputs(", \"dN_error\": ", o); fk_json_num(o, w->dN_error);
-      fputs(", \"dB_error\": ", o); fk_json_num(o, w->dB_error);
-      fputs(", \"rate_N\": ", o); fk_json_num(o, w->rate_N);
-      fputs(", \"rate_B\": ", o); fk_json_num(o, w->rate_B);
+      fputs("      {\"t\": ", o); json_num(o, w->t);
+      fputs(", \"dN\": ", o); json_num(o, w->dN);
+      fputs(", \"dB\": ", o); json_num(o, w->dB);
+      fputs(", \"dN_error\": ", o); json_num(o, w->dN_error);
+      fputs(", \"dB_error\": ", o); json_num(o, w->dB_error);
+      fputs(", \"rate_N\": ", o); json_num(o, w->rate_N);
+      fputs(", \"rate_B\": ", o); json_num(o, w->rate_B);
       fprintf(o, "}%s\n", i + 1 < FK_LIMIT_ROWS ? "," : "");
     }
     fprintf(o, "    ],\n    \"closed_loop_lift_closed\": %s,\n    \"closed_loop_max_step\": ",
             r->loop_lift_closed < 0 ? "null" : r->loop_lift_closed ? "true" : "false");
-    fk_json_num(o, r->loop_max_gap);
+    json_num(o, r->loop_max_gap);
     fputs("\n  }", o);
   }
   for (int k = 0; k < r->nsections; k++) {
@@ -162,12 +140,12 @@ int fk_report_write_json(const fk_report *r, const char *path) {
   fputs(",\n  \"files\": [", o);
   for (int i = 0; i < r->nfiles; i++) {
     if (i) fputs(", ", o);
-    fk_json_str(o, r->files[i]);
+    json_str(o, r->files[i]);
   }
   fputs("]\n}\n", o);
   int bad = ferror(o);
   if (fclose(o) != 0 || bad) {
-    fk_cli_error("cannot write '%s'", path);
+    message_error("cannot write '%s'", path);
     return -1;
   }
   return 0;

@@ -7,6 +7,7 @@
 #include "frenetkit/checks.h"
 #include "frenetkit/curve.h"
 #include "frenetkit/frames.h"
+#include "json.h" /* json_num, json_vec, json_str for section writers */
 #include "outset.h"
 #include "rmf_arrays.h"
 
@@ -43,12 +44,6 @@ typedef struct fk_report {
 /* Append a section; -1 after a message if there are FK_REPORT_SECTIONS. */
 int fk_report_add_section(fk_report *r, fk_report_section s);
 
-/* JSON values for section writers: a number (NaN, infinity: null), a
- * 3-vector. */
-void fk_json_num(FILE *o, double v);
-void fk_json_vec(FILE *o, fk_vec3 v);
-/* A JSON string, escaped. */
-void fk_json_str(FILE *o, const char *s);
 
 /* Returns 0, or -1 with a message naming path. */
 int fk_report_write_json(const fk_report *r, const char *path);

@@ -39,7 +39,7 @@ static int non_negative(const char *opt, int argc, char **argv, int *i, double *
   const char *v = fk_option_value(argc, argv, i);
   if (!v || fk_parse_double(opt, v, out)) return -1;
   if (*out < 0) {
-    fk_cli_error("%s '%s' must not be negative", opt, v);
+    message_error("%s '%s' must not be negative", opt, v);
     return -1;
   }
   return 1;
@@ -68,13 +68,13 @@ int fk_rider_option(fk_rider_cli *r, int argc, char **argv, int *i) {
         r->vehicle = (fk_vehicle)k;
         return 1;
       }
-    fk_cli_error("--vehicle '%s' is not one of coaster, ground, aircraft, auto", v);
+    message_error("--vehicle '%s' is not one of coaster, ground, aircraft, auto", v);
     return -1;
   }
   if (!strcmp(a, "--gravity")) {
     if (non_negative(a, argc, argv, i, &r->opts.gravity) < 0) return -1;
     if (r->opts.gravity == 0) {
-      fk_cli_error("--gravity must be positive");
+      message_error("--gravity must be positive");
       return -1;
     }
     return 1;
@@ -89,7 +89,7 @@ int fk_rider_wanted(const fk_rider_cli *r, int timed_input) {
 int fk_rider_options_check(const fk_rider_cli *r, int timed_input) {
   if (r->energy) {
     if (r->lift && r->opts.v0 == 0) {
-      fk_cli_error("--lift needs a positive --speed (the chain's speed)");
+      message_error("--lift needs a positive --speed (the chain's speed)");
       return -1;
     }
     return 0;
@@ -99,12 +99,12 @@ int fk_rider_options_check(const fk_rider_cli *r, int timed_input) {
                         : r->lift             ? "--lift"
                                               : NULL;
   if (missing) {
-    fk_cli_error("%s needs --speed V0 (speed from energy)", missing);
+    message_error("%s needs --speed V0 (speed from energy)", missing);
     return -1;
   }
   if (!timed_input && (r->opts.heartline != 0 || r->opts.gravity != FK_STANDARD_GRAVITY ||
                        r->vehicle != FK_VEHICLE_AUTO)) {
-    fk_cli_error("%s needs --speed V0 or a track with time stamps",
+    message_error("%s needs --speed V0 or a track with time stamps",
                  r->opts.heartline != 0                   ? "--heartline"
                  : r->opts.gravity != FK_STANDARD_GRAVITY ? "--gravity"
                                                           : "--vehicle");
@@ -126,19 +126,19 @@ static void rider_error(fk_status st, const fk_rider_cli *r, const fk_frames *f)
   const size_t i = r->sum.bad_sample;
   const double t = i < f->n ? f->t[i] : 0.0;
   if (st == FK_EDEGENERATE) /* rider.h: at least one sample needs a tangent */
-    fk_cli_error("rider physics: no sample has a tangent (the speed is zero within its error "
+    message_error("rider physics: no sample has a tangent (the speed is zero within its error "
                  "bar everywhere), so the rider has no direction");
   else if (st == FK_EINVAL && i < f->n && r->vehicle_used == FK_VEHICLE_GROUND)
     /* rider.h: an up vector parallel to T; the road's up is z */
-    fk_cli_error("--vehicle ground: the track is vertical at sample %zu (t = %.17g), where a "
+    message_error("--vehicle ground: the track is vertical at sample %zu (t = %.17g), where a "
                  "road has no up (the horizontal is not defined); use --vehicle aircraft or "
                  "coaster for a track that climbs vertically", i, t);
   else if (st == FK_EINVAL && i < f->n && r->opts.up)
-    fk_cli_error("rider physics: the file's up vector is parallel to the track at sample %zu "
+    message_error("rider physics: the file's up vector is parallel to the track at sample %zu "
                  "(t = %.17g); use --vehicle aircraft to bank for zero lateral force instead",
                  i, t);
   else
-    fk_cli_error("rider physics: %s at sample %zu (t = %.17g)", fk_status_str(st), i, t);
+    message_error("rider physics: %s at sample %zu (t = %.17g)", fk_status_str(st), i, t);
 }
 
 /* The vehicle that auto stands for (rider_arrays.h). */
@@ -157,7 +157,7 @@ int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec
     /* rider.h makes each up[i] perpendicular to T_i: (0, 0, 1) becomes the
      * horizontal road's up in the vertical plane through T */
     if (!(road_up = malloc(a->frames.n * sizeof *road_up))) {
-      fk_cli_error("out of memory for the road's up vectors");
+      message_error("out of memory for the road's up vectors");
       return -1;
     }
     for (size_t i = 0; i < a->frames.n; i++) road_up[i] = (fk_vec3){0, 0, 1};
@@ -179,7 +179,7 @@ int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec
       !(out.left = (fk_vec3 *)fk_vtk_poly_array_f64(p, "rider_left", 3)) ||
       !(out.weightless = fk_vtk_poly_array_u8(p, "weightless", 1)) ||
       !(out.weightless_possible = fk_vtk_poly_array_u8(p, "weightless_possible", 1))) {
-    fk_cli_error("cannot allocate the rider arrays: %s", fk_vtk_poly_error(p));
+    message_error("cannot allocate the rider arrays: %s", fk_vtk_poly_error(p));
     free(road_up);
     return -1;
   }

@@ -6,7 +6,7 @@
 #define FK_CLI_RIDER_ARRAYS_H
 
 #include "analysis.h"
-#include "frenetkit/geo.h"
+#include "frenetkit/geo/geo.h"
 #include "frenetkit/rider.h"
 #include "ground_report.h"
 

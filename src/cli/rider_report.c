@@ -40,23 +40,23 @@ static double arc(const fk_frames *f, size_t i) {
 static void json_extreme(FILE *o, const char *key, fk_extreme e, const double *x,
                          const double *err, const fk_frames *f) {
   fprintf(o, "\"%s\": {\"value\": ", key);
-  fk_json_num(o, e.value);
+  json_num(o, e.value);
   fputs(", \"error\": ", o);
-  fk_json_num(o, e.error);
+  json_num(o, e.error);
   fprintf(o, ", \"sample\": %zu, \"t\": ", e.sample);
-  fk_json_num(o, e.sample < f->n ? f->t[e.sample] : NAN);
+  json_num(o, e.sample < f->n ? f->t[e.sample] : NAN);
   fputs(", \"arclength\": ", o);
-  fk_json_num(o, arc(f, e.sample));
+  json_num(o, arc(f, e.sample));
   fputs(", \"bound\": ", o);
-  fk_json_num(o, e.bound);
+  json_num(o, e.bound);
   fprintf(o, ", \"could_exceed\": %zu, \"farthest\": ", e.could_exceed);
   if (e.farthest < f->n) {
     fprintf(o, "{\"sample\": %zu, \"arclength\": ", e.farthest);
-    fk_json_num(o, f->arclength[e.farthest]);
+    json_num(o, f->arclength[e.farthest]);
     fputs(", \"value\": ", o);
-    fk_json_num(o, x[e.farthest]);
+    json_num(o, x[e.farthest]);
     fputs(", \"error\": ", o);
-    fk_json_num(o, err[e.farthest]); /* null: unverified */
+    json_num(o, err[e.farthest]); /* null: unverified */
     fputc('}', o);
   } else {
     fputs("null", o);
@@ -67,7 +67,7 @@ static void json_extreme(FILE *o, const char *key, fk_extreme e, const double *x
 static void json_first(FILE *o, const char *key, size_t count, size_t first,
                        const fk_frames *f) {
   fprintf(o, "\"%s\": {\"samples\": %zu, \"first_arclength\": ", key, count);
-  fk_json_num(o, arc(f, first));
+  json_num(o, arc(f, first));
   fputc('}', o);
 }
 
@@ -103,31 +103,31 @@ void fk_rider_report_json(FILE *o, const void *ctx) {
                                  {&s->lateral_max, &s->lateral_min},
                                  {&s->longitudinal_max, &s->longitudinal_min}};
   fprintf(o, "\"rider\": {\n    \"mode\": \"%s\", \"vehicle\": ", r->energy ? "energy" : "timed");
-  fk_json_str(o, fk_vehicle_name(r->vehicle_used));
+  json_str(o, fk_vehicle_name(r->vehicle_used));
   fputs(", \"vehicle_option\": ", o);
-  fk_json_str(o, fk_vehicle_name(r->vehicle));
+  json_str(o, fk_vehicle_name(r->vehicle));
   fputs(", \"up\": ", o);
-  fk_json_str(o, up_source(r));
+  json_str(o, up_source(r));
   fputs(", \"tangent\": ", o);
-  fk_json_str(o, r->opts.front ? "file" : "fitted");
+  json_str(o, r->opts.front ? "file" : "fitted");
   if (r->opts.front) {
     fputs(", \"tangent_error\": ", o);
-    fk_json_num(o, r->opts.front_error);
+    json_num(o, r->opts.front_error);
     fprintf(o, ", \"tangent_disagreements\": %zu", r->front_disagreements);
   }
   fputs(", \"v0\": ", o);
-  fk_json_num(o, r->energy ? r->opts.v0 : NAN);
-  fputs(", \"friction\": ", o); fk_json_num(o, r->opts.friction);
-  fputs(", \"drag\": ", o); fk_json_num(o, r->opts.drag);
+  json_num(o, r->energy ? r->opts.v0 : NAN);
+  fputs(", \"friction\": ", o); json_num(o, r->opts.friction);
+  fputs(", \"drag\": ", o); json_num(o, r->opts.drag);
   fprintf(o, ", \"lift_end\": %zu, \"heartline\": ", r->opts.lift_end);
-  fk_json_num(o, r->opts.heartline);
-  fputs(", \"gravity\": ", o); fk_json_num(o, r->opts.gravity);
+  json_num(o, r->opts.heartline);
+  fputs(", \"gravity\": ", o); json_num(o, r->opts.gravity);
   fprintf(o, ",\n    \"speed_max\": {\"value\": ");
-  fk_json_num(o, s->speed_max.value);
+  json_num(o, s->speed_max.value);
   fprintf(o, ", \"sample\": %zu, \"t\": ", s->speed_max.sample);
-  fk_json_num(o, s->speed_max.sample < f->n ? f->t[s->speed_max.sample] : NAN);
+  json_num(o, s->speed_max.sample < f->n ? f->t[s->speed_max.sample] : NAN);
   fputs(", \"arclength\": ", o);
-  fk_json_num(o, arc(f, s->speed_max.sample));
+  json_num(o, arc(f, s->speed_max.sample));
   fputc('}', o);
   for (int k = 0; k < 3; k++)
     for (int m = 0; m < 2; m++) {
@@ -136,17 +136,17 @@ void fk_rider_report_json(FILE *o, const void *ctx) {
       fputs(",\n    ", o);
       json_extreme(o, key, *ext[k][m], r->g[k], r->g_error[k], f);
     }
-  fputs(",\n    \"g_error_max\": ", o); fk_json_num(o, s->max_g_error);
+  fputs(",\n    \"g_error_max\": ", o); json_num(o, s->max_g_error);
   fprintf(o, ", \"unverified_samples\": %zu", s->unverified);
   fprintf(o, ", \"borrowed_tangents\": %zu", s->borrowed_tangents);
-  fputs(", \"duration\": ", o); fk_json_num(o, s->duration);
+  fputs(", \"duration\": ", o); json_num(o, s->duration);
   fputs(",\n    ", o);
   json_count(o, "weightless", s->weightless, f);
   fputs(",\n    \"comfort\": {\"limits\": {\"g_vertical\": [", o);
-  fk_json_num(o, FK_COMFORT_G_VERTICAL_MIN); fputs(", ", o);
-  fk_json_num(o, FK_COMFORT_G_VERTICAL_MAX); fputs("], \"g_lateral\": [", o);
-  fk_json_num(o, -FK_COMFORT_G_LATERAL_MAX); fputs(", ", o);
-  fk_json_num(o, FK_COMFORT_G_LATERAL_MAX); fputs("]},\n      ", o);
+  json_num(o, FK_COMFORT_G_VERTICAL_MIN); fputs(", ", o);
+  json_num(o, FK_COMFORT_G_VERTICAL_MAX); fputs("], \"g_lateral\": [", o);
+  json_num(o, -FK_COMFORT_G_LATERAL_MAX); fputs(", ", o);
+  json_num(o, FK_COMFORT_G_LATERAL_MAX); fputs("]},\n      ", o);
   json_count(o, "over_vertical_max", s->over_vertical_max, f);
   fputs(",\n      ", o);
   json_count(o, "under_vertical_min", s->under_vertical_min, f);
@@ -157,8 +157,8 @@ void fk_rider_report_json(FILE *o, const void *ctx) {
           v[0] == 'w' ? "true" : v[0] == 'b' ? "false" : "null", v,
           s->stalled ? "true" : "false");
   if (s->stalled) {
-    fputs(", \"stall\": {\"arclength\": ", o); fk_json_num(o, s->stall_arclength);
-    fputs(", \"time\": ", o); fk_json_num(o, s->stall_time);
+    fputs(", \"stall\": {\"arclength\": ", o); json_num(o, s->stall_arclength);
+    fputs(", \"time\": ", o); json_num(o, s->stall_time);
     fputc('}', o);
   }
   fputs("\n  }", o);

@@ -21,7 +21,7 @@ int fk_add_rmf_arrays(fk_vtk_poly *poly, const fk_frames *f, fk_rmf_summary *out
   double *tw = s ? fk_vtk_poly_array_f64(poly, "twist", 1) : NULL;
   unsigned char *infl = tw ? fk_vtk_poly_array_u8(poly, "inflection", 1) : NULL;
   if (!infl) {
-    fk_cli_error("cannot allocate the RMF arrays: %s", fk_vtk_poly_error(poly));
+    message_error("cannot allocate the RMF arrays: %s", fk_vtk_poly_error(poly));
     return -1;
   }
   size_t first = 0;
@@ -34,7 +34,7 @@ int fk_add_rmf_arrays(fk_vtk_poly *poly, const fk_frames *f, fk_rmf_summary *out
   fk_vec3 r0 = first < n ? f->N[first] : fabs(f->T[tan0].z) < 0.9 ? up : east;
   fk_vec3 *R = (fk_vec3 *)r, *S = (fk_vec3 *)s;
   if (fk_rmf_compute(f->point, f->T, n, r0, R, S) != FK_OK) {
-    fk_cli_error("the rotation-minimising frame cannot be computed");
+    message_error("the rotation-minimising frame cannot be computed");
     return -1;
   }
   fk_rmf_twist(f->T, f->N, R, f->degenerate, n, tw);
@@ -44,7 +44,7 @@ int fk_add_rmf_arrays(fk_vtk_poly *poly, const fk_frames *f, fk_rmf_summary *out
                                           f->degenerate, n, NULL, 0);
   fk_inflection *all = malloc((out->ninflections + 1) * sizeof *all);
   if (!all) {
-    fk_cli_error("out of memory");
+    message_error("out of memory");
     return -1;
   }
   fk_find_inflections(f->t, f->curvature, f->curvature_error, f->N, f->degenerate, n, all,

@@ -5,7 +5,7 @@
 
 #include "frenetkit/frames.h"
 #include "frenetkit/rmf.h"
-#include "frenetkit/vtk_writer.h"
+#include "frenetkit/vtk/poly.h"
 
 #define FK_REPORT_INFLECTIONS 64 /* listed in the report; all are counted */
 

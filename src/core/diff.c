@@ -11,7 +11,7 @@
  * ~ 3.6 of its own standard deviations (uniform errors, third derivative
  * of order 8); 6 leaves room for the pooled estimate to be 40% low, a
  * 4.5-sigma event for 64 samples. Checked on 10^5 samples of each catalog
- * curve at every order (tests/unit/test_frames.c). */
+ * curve at every order (tests/core/test_frames.c). */
 #define NOISE_K 6.0
 
 /* NOISE_RATIO: the pooled probe at h may be at most this many times the

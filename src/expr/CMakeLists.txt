@@ -1,4 +1,4 @@
-# frenetkit_expr: curves given by formulas (frenetkit/expr_curve.h), parsed
+# frenetkit_expr: curves given by formulas (frenetkit/expr/expr_curve.h), parsed
 # and evaluated by muparser through its C API (muParserDLL.h; Debian:
 # libmuparser-dev). The only target that touches muparser; it is linked
 # PRIVATELY, so users of the C header need no muparser headers or flags.

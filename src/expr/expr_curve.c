@@ -1,6 +1,6 @@
 /* expr_curve.c -- curves from formulas, parsed and evaluated by muparser
- * through its C API. See frenetkit/expr_curve.h. */
-#include "frenetkit/expr_curve.h"
+ * through its C API. See frenetkit/expr/expr_curve.h. */
+#include "frenetkit/expr/expr_curve.h"
 
 #include <ctype.h>
 #include <math.h>

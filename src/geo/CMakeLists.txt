@@ -1,5 +1,5 @@
 # frenetkit_geo: geodesics, rhumb lines and local east-north-up frames on the
-# WGS84 ellipsoid (frenetkit/geo.h), a C interface over GeographicLib (C++;
+# WGS84 ellipsoid (frenetkit/geo/geo.h), a C interface over GeographicLib (C++;
 # Debian: libgeographiclib-dev, pkg-config geographiclib). The only target
 # that touches GeographicLib; it is linked PRIVATELY, so users of the C
 # header need no GeographicLib headers or flags.
@@ -15,7 +15,7 @@ if(NOT GEOGRAPHICLIB_FOUND)
 endif()
 message(STATUS "frenetkit: GeographicLib ${GEOGRAPHICLIB_VERSION}")
 
-add_library(frenetkit_geo geo.cxx)
+add_library(frenetkit_geo geo.cxx aircraft_path.c)
 add_library(frenetkit::frenetkit_geo ALIAS frenetkit_geo)
 set_target_properties(frenetkit_geo PROPERTIES
   CXX_STANDARD 17

@@ -1,7 +1,7 @@
-// geo.cxx -- the GeographicLib adapter behind frenetkit/geo.h: WGS84
+// geo.cxx -- the GeographicLib adapter behind frenetkit/geo/geo.h: WGS84
 // Geocentric, LocalCartesian, Geodesic(Line) and Rhumb(Line) under a C
 // interface. Every entry point catches everything: no exception leaves.
-#include "frenetkit/geo.h"
+#include "frenetkit/geo/geo.h"
 
 #include <GeographicLib/Constants.hpp>
 #include <GeographicLib/Geocentric.hpp>

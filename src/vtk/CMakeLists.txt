@@ -37,7 +37,7 @@ message(STATUS "frenetkit: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
 # frames_vtp.c, rotation_vtp.c: frames, rotation curves and surfaces ->
 # .vtp, plain C on top of the adapter.
-add_library(frenetkit_vtk vtk_writer.cxx frames_vtp.c rotation_vtp.c)
+add_library(frenetkit_vtk poly.cxx frames_vtp.c rotation_vtp.c)
 add_library(frenetkit::frenetkit_vtk ALIAS frenetkit_vtk)
 set_target_properties(frenetkit_vtk PROPERTIES
   CXX_STANDARD 17
@@ -60,3 +60,10 @@ target_link_libraries(frenetkit_vtk PRIVATE
 # documented pattern so that a module that does need one works.
 vtk_module_autoinit(TARGETS frenetkit_vtk MODULES
   VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML VTK::FiltersCore)
+
+# The rotation curve's files as the commands write them (rotation_files.h):
+# the command line's, not installed.
+add_library(frenetkit_vtk_files STATIC rotation_files.c)
+target_include_directories(frenetkit_vtk_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(frenetkit_vtk_files PRIVATE ${FK_WARNINGS})
+target_link_libraries(frenetkit_vtk_files PUBLIC frenetkit_vtk frenetkit_textout)

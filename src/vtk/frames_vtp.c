@@ -1,4 +1,4 @@
-#include "frenetkit/frames_vtp.h"
+#include "frenetkit/vtk/frames_vtp.h"
 
 #include <float.h>
 #include <stddef.h>

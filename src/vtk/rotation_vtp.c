@@ -1,4 +1,4 @@
-#include "frenetkit/rotation_vtp.h"
+#include "frenetkit/vtk/rotation_vtp.h"
 
 #include <math.h>
 #include <stdlib.h>

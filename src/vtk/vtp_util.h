@@ -5,7 +5,7 @@
 
 #include <stddef.h>
 
-#include "frenetkit/vtk_writer.h"
+#include "frenetkit/vtk/poly.h"
 
 /* Fill err with "WHERE: WHAT: <the adapter's message>", free p, return a
  * non-OK status (p may be NULL: out of memory). */

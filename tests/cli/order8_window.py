@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """order8_window.py -- the derivation of FK_VACC_D12 and FK_VACC_D3
-(src/cli/verify/verify.h), the accuracy `frenetkit verify` demands of the
+(src/chapter/claims/claims.h), the accuracy `frenetkit verify` demands of the
 library's derivatives, made reproducible.
 
 Order-8 central differences (exact rational weights, nodes -4..4 for
@@ -20,7 +20,7 @@ from fractions import Fraction
 import math
 import sys
 
-D12, D3 = 3e-10, 1e-9          # FK_VACC_D12, FK_VACC_D3 in verify.h
+D12, D3 = 3e-10, 1e-9          # FK_VACC_D12, FK_VACC_D3 in src/chapter/claims/claims.h
 LAMBDAS = (0.028, 0.04, 0.056, 0.08, 0.112)
 
 

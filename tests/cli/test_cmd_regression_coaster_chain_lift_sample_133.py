@@ -9,7 +9,7 @@ g_vertical (1.78 on T), while the rider gave its g_longitudinal a bar of
 train). Whatever the core gives, the report must not claim more than the
 bars allow.
 
-The truth, from the curve's formula (curves/coaster.c; defaults H = 40,
+The truth, from the curve's formula (curves/space/coaster.c; defaults H = 40,
 R = 12, C = 4, D = 4): before the loop x = t and y = 0 exactly, z = 1 +
 sum_k ds_k w_k softplus((t - t_k)/w_k), so T_z = z' / sqrt(1 + z'^2),
 z' = sum_k ds_k sigmoid((t - t_k)/w_k). On the lift the chain holds v, a
@@ -29,7 +29,7 @@ Checks (each against that truth, with the report's own bars):
     prints +0.500 g, never +0.546;
   * no sample is weightless for certain (array and report), and nothing is
     beyond the comfort limits for certain (the default ride is within them:
-    tests/unit/test_rider.c's closed form);
+    tests/core/test_rider.c's closed form);
   * where a sample's bar lets it exceed the reported maximum visibly (by
     half the printed digit, 5e-4), the summary says so under the component,
     and where none does it does not;

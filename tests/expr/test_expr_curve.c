@@ -1,4 +1,4 @@
-/* test_expr_curve.c -- formula curves (frenetkit/expr_curve.h) against
+/* test_expr_curve.c -- formula curves (frenetkit/expr/expr_curve.h) against
  * closed forms written here in C, the error messages against positions
  * counted by hand, and the evaluation from two threads against the
  * sequential one.
@@ -11,7 +11,7 @@
 #include <threads.h>
 
 #include "check.h"
-#include "frenetkit/expr_curve.h"
+#include "frenetkit/expr/expr_curve.h"
 #include "frenetkit/frames.h"
 
 static const char *examples = ".", *scratch = ".";

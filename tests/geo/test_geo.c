@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "frenetkit/geo.h"
+#include "frenetkit/geo/geo.h"
 
 #define POS_TOL 1e-8   /* m: ~10 ulps of the earth's radius, see above */
 #define UNIT_TOL 1e-15 /* ~5 eps on a unit vector's components */

@@ -28,7 +28,7 @@
 #include "frenetkit/diff.h"
 #include "frenetkit/frames.h"
 #include "frenetkit/frenet.h"
-#include "frenetkit/geo.h"
+#include "frenetkit/geo/geo.h"
 #include "frenetkit/vec3.h"
 
 #define DIR_TOL 1e-14 /* rad: the reference direction's own error, see above */

@@ -20,7 +20,7 @@ Assertions (each counts one failure when it does not hold):
      vacuous). The thresholds are what the README claims for sampled
      tracks ("Measured tracks"): the bar is 2 |D_g - D_(g+2)| + 6 sigma
      (||w_g|| + 2 ||w_g - w_(g+2)||), a six-deviation bound on the noise plus
-     a bound on the bias, and tests/unit/test_frames_samples.c asserts every
+     a bound on the bias, and tests/core/test_frames_samples.c asserts every
      sample inside its bar. For such a bar a sample outside it should not
      happen at all (P(|z| > 6) = 2e-9); 0.99 and 2 bars leave room for the
      bias bound being an estimate under a drifting receiver bias, no more.

@@ -9,8 +9,8 @@
 
 set(_fk_vtk_out ${CMAKE_CURRENT_BINARY_DIR}/out)
 
-add_executable(test_vtk_writer test_vtk_writer.c ${PROJECT_SOURCE_DIR}/tests/unit/check.c)
-target_include_directories(test_vtk_writer PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+add_executable(test_vtk_writer test_vtk_writer.c ${PROJECT_SOURCE_DIR}/tests/common/check.c)
+target_include_directories(test_vtk_writer PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_compile_options(test_vtk_writer PRIVATE ${FK_WARNINGS})
 target_link_libraries(test_vtk_writer PRIVATE frenetkit::frenetkit_vtk)
 
@@ -43,15 +43,4 @@ else()
 endif()
 set_tests_properties(vtk.writer_readback PROPERTIES FIXTURES_REQUIRED "fk_vtk_clean;fk_vtk_files")
 
-# vtk.csv_table: the adapter's read-back (fk_vtk_poly_points_info,
-# _array_count, _array_info) and the CLI's CSV table built on it
-# (src/cli/csv_table.c, compiled in with args.c and progress.c for its messages).
-add_executable(test_csv_table test_csv_table.c
-  ${PROJECT_SOURCE_DIR}/src/cli/csv_table.c ${PROJECT_SOURCE_DIR}/src/cli/args.c
-  ${PROJECT_SOURCE_DIR}/src/cli/progress.c
-  ${PROJECT_SOURCE_DIR}/tests/unit/check.c)
-target_include_directories(test_csv_table PRIVATE
-  ${PROJECT_SOURCE_DIR}/tests/unit ${PROJECT_SOURCE_DIR}/src/cli)
-target_compile_options(test_csv_table PRIVATE ${FK_WARNINGS})
-target_link_libraries(test_csv_table PRIVATE frenetkit::frenetkit_vtk frenetkit)
-add_test(NAME vtk.csv_table COMMAND test_csv_table ${CMAKE_CURRENT_BINARY_DIR}/csv_out)
+

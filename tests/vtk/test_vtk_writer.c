@@ -13,7 +13,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-#include "frenetkit/vtk_writer.h"
+#include "frenetkit/vtk/poly.h"
 #include "check.h"
 
 #include <dirent.h>

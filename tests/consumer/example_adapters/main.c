@@ -2,9 +2,9 @@
  * t/2) written as formulas has curvature 1 / (1 + 1/4) = 0.8; the geodesic
  * along the equator from longitude 0 to 10 degrees is the arc a pi / 18
  * (a = 6378137 m, the WGS84 equatorial radius). */
-#include <frenetkit/expr_curve.h>
+#include <frenetkit/expr/expr_curve.h>
 #include <frenetkit/frames.h>
-#include <frenetkit/geo.h>
+#include <frenetkit/geo/geo.h>
 #include <math.h>
 #include <stdio.h>
 

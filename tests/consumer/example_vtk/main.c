@@ -1,7 +1,7 @@
 /* The helix's frames straight into a .vtp: the curvature of the circular
  * helix a = b = 1, c = 1/2 is a / (a^2 + c^2) = 0.8 exactly. */
 #include <frenetkit/curve.h>
-#include <frenetkit/frames_vtp.h>
+#include <frenetkit/vtk/frames_vtp.h>
 #include <math.h>
 #include <stdio.h>
 

@@ -1,0 +1,22 @@
+/* rotation_files.h -- the files of a rotation curve (rotation_vtp.h), for
+ * analyze (the Frenet rotation curve) and rotation-curve. */
+#ifndef FK_CLI_ROTATION_FILES_H
+#define FK_CLI_ROTATION_FILES_H
+
+#include <stddef.h>
+
+#include "frenetkit/types.h"
+#include "frenetkit/vtk/poly.h"
+#include "outset.h"
+
+/* Stage DIR/BASE_columns.vtp, _ball.vtp, _sphere.vtp, _lift.vtp and
+ * _frame.vtp in o, from the sign-continuous quaternions q (0 where there is
+ * no rotation: left out) at t. Without any rotation (a track that has no
+ * Frenet frame anywhere) the columns, ball, lift and frame files are
+ * written empty (no points), so the set is whole and replaces an older
+ * one. Returns 0, or -1 with a message. */
+int fk_write_rotation_files(fk_outset *o, const char *dir, const char *base,
+                            const fk_quat *q, const double *t, size_t n,
+                            fk_vtk_compression c);
+
+#endif
