@@ -4,6 +4,9 @@
 
 #include <stdlib.h>
 #include <time.h>
+#include <unistd.h>
+
+#include "frenetkit/threads.h"
 
 static inline double bench_now(void) {
   struct timespec ts;
@@ -20,6 +23,14 @@ static inline int bench_cmp(const void *a, const void *b) {
 static inline double bench_median(double *v, int n) {
   qsort(v, (size_t)n, sizeof *v, bench_cmp);
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* The frames' threads as the command line takes them (threads.h):
+ * FRENETKIT_THREADS if set, else the online processors. */
+static inline void bench_use_threads(void) {
+  const char *env = getenv("FRENETKIT_THREADS");
+  long t = env ? strtol(env, NULL, 10) : sysconf(_SC_NPROCESSORS_ONLN);
+  fk_threads_set(t < 1 ? 1 : t > FK_THREADS_MAX ? FK_THREADS_MAX : (int)t);
 }
 
 #endif

@@ -1,7 +1,7 @@
 /* make bench: the helix at 10^6 samples, every number measured in this run.
  *   (1) alpha alone, once per sample: the floor to compare against
  *   (2) differentiation + frames + quaternions + rotation vectors (with the
- *       threads fk_frames_compute uses: FRENETKIT_THREADS, else all cores)
+ *       threads the CLI would use: FRENETKIT_THREADS, else all cores)
  *   (3) the whole analyze run: (2) + tube + writing .vtp and .json
  *   (4) the peer: VTK alone (vtkTubeFilter, default normals; default zlib)
  *   (5) peak memory of `frenetkit analyze` per sample (a child process)
@@ -80,6 +80,7 @@ static void bench_jets(long reps, double *checked, double *bare) {
 
 int main(int argc, char **argv) {
   const char *cli = argc > 1 ? argv[1] : "build/frenetkit";
+  bench_use_threads();
   char dir[] = "/tmp/frenetkit-bench-XXXXXX";
   if (!mkdtemp(dir)) return 1;
   const fk_curve *c = fk_catalog_find("helix");

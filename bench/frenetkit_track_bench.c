@@ -232,6 +232,7 @@ static int make_drive(const char *gpx_path, const char *csv_path, long *gpx_byte
 
 int main(int argc, char **argv) {
   const char *cli = argc > 1 ? argv[1] : "build/frenetkit";
+  bench_use_threads();
   char dir[] = "/tmp/frenetkit-track-bench-XXXXXX";
   if (!mkdtemp(dir)) return 1;
   char clean_csv[128], noisy_csv[128];

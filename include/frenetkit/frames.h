@@ -58,9 +58,9 @@
  * be finite on [t0, t1] itself: FK_ENONFINITE otherwise, with the t inside
  * the range where it is not.
  *
- * Threads: the samples are split into contiguous chunks, one per online
- * processor (the environment variable FRENETKIT_THREADS, 1..64, overrides),
- * at least 20000 samples each; alpha must then be safe to call from several
+ * Threads: the samples are split into contiguous chunks, one per thread
+ * of fk_threads() (threads.h: 1 unless the program sets more), at least
+ * 20000 samples each; alpha must then be safe to call from several
  * threads at once (the catalog's are). The lifts of the chunks are joined
  * afterwards, so the result does not depend on the number of threads.
  */

@@ -1,9 +1,13 @@
+#define _POSIX_C_SOURCE 200809L /* sysconf */
 /* frenetkit: the command line. Help goes to stdout, errors to stderr;
  * exit 0 success, 1 failure, 2 usage error. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "args.h"
+#include "frenetkit/threads.h"
 #include "progress.h"
 #include "commands.h"
 
@@ -46,8 +50,17 @@ static const struct { const char *name; int (*run)(int, char **); } commands[] =
     {"render", fk_cmd_render},
 };
 
+/* The frames' threads (threads.h): FRENETKIT_THREADS if it is a number,
+ * else the online processors. */
+static int threads_wanted(void) {
+  const char *env = getenv("FRENETKIT_THREADS");
+  long t = env ? strtol(env, NULL, 10) : sysconf(_SC_NPROCESSORS_ONLN);
+  return t < 1 ? 1 : t > FK_THREADS_MAX ? FK_THREADS_MAX : (int)t;
+}
+
 int main(int argc, char **argv) {
   message_hook(fk_progress_erase); /* a message gets a line of its own */
+  fk_threads_set(threads_wanted());
   if (argc < 2) {
     fputs(usage, stderr);
     return FK_EXIT_USAGE;

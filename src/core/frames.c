@@ -1,4 +1,3 @@
-#define _POSIX_C_SOURCE 200809L /* sysconf */
 #include "frenetkit/frames.h"
 
 #include <math.h>
@@ -7,7 +6,6 @@
 #ifndef __STDC_NO_THREADS__
 #include <threads.h>
 #endif
-#include <unistd.h>
 
 #include "frenetkit/diff.h"
 #include "frenetkit/frenet.h"
@@ -15,6 +13,7 @@
 #include "frenetkit/sample_diff.h"
 #include "frenetkit/so3.h"
 #include "frenetkit/step.h"
+#include "frenetkit/threads.h"
 #include "frenetkit/vec3.h"
 #include "pilots.h"
 
@@ -509,21 +508,14 @@ static void join_lifts(fk_frames *f, const chunk *chunks, int nchunks) {
   }
 }
 
-/* Threads: FRENETKIT_THREADS if set (1..FK_MAX_THREADS), else the number of
- * online processors; one thread below MIN_SAMPLES_PER_THREAD samples each,
- * where starting threads costs more than it saves. */
-#define FK_MAX_THREADS 64
+/* Threads: fk_threads() (threads.h), but one thread below
+ * MIN_SAMPLES_PER_THREAD samples each, where starting threads costs more
+ * than it saves. */
+#define FK_MAX_THREADS FK_THREADS_MAX
 #define MIN_SAMPLES_PER_THREAD 20000
 static int thread_count(size_t n) {
-  long t = 1;
-#ifdef _SC_NPROCESSORS_ONLN
-  t = sysconf(_SC_NPROCESSORS_ONLN);
-#endif
-  const char *env = getenv("FRENETKIT_THREADS");
-  if (env) t = strtol(env, NULL, 10);
-  if (t < 1) t = 1;
-  if (t > FK_MAX_THREADS) t = FK_MAX_THREADS;
-  if ((size_t)t > n / MIN_SAMPLES_PER_THREAD) t = (long)(n / MIN_SAMPLES_PER_THREAD);
+  size_t t = (size_t)fk_threads();
+  if (t > n / MIN_SAMPLES_PER_THREAD) t = n / MIN_SAMPLES_PER_THREAD;
   return t < 1 ? 1 : (int)t;
 }
 

@@ -9,7 +9,6 @@
 #include "frenetkit/io/iso8601.h"
 
 #include <errno.h>
-#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdint.h>
@@ -137,106 +136,9 @@ static int split(span line, char sep, span *fields, int max) {
 
 enum { NUM_OK, NUM_EMPTY, NUM_BAD, NUM_NONFINITE, NUM_LONG };
 
-/* 16 to 19 digits (what "%.17g" and numpy write): m < 2^64 and 10^|e|
- * (|e| <= 27, 5^27 < 2^64) are exact in x87 extended precision (64-bit
- * significand), so r = m * 10^e or m / 10^e is rounded once there, to
- * within half an extended ulp. Rounding r to double then gives the
- * correctly rounded double unless r lies within one extended ulp of a
- * midpoint between two doubles (the 11 bits dropped are 0x3ff, 0x400 or
- * 0x401): only there could the exact value sit on the other side. Those
- * rare inputs, platforms without a 64-bit long double, and an x87 unit
- * set to 53-bit precision, go to strtod.
- * Returns 1 and *out, or 0. */
-static int extended_decimal(uint64_t m, int e10, double *out) {
-#if defined(LDBL_MANT_DIG) && LDBL_MANT_DIG == 64
-  static const long double p10l[28] = {
-      1e0L,  1e1L,  1e2L,  1e3L,  1e4L,  1e5L,  1e6L,  1e7L,  1e8L,  1e9L,
-      1e10L, 1e11L, 1e12L, 1e13L, 1e14L, 1e15L, 1e16L, 1e17L, 1e18L, 1e19L,
-      1e20L, 1e21L, 1e22L, 1e23L, 1e24L, 1e25L, 1e26L, 1e27L};
-  /* The x87 unit can be set to round to 53 bits (precision control), and
-   * valgrind emulates it so: then long double is double in disguise and
-   * this path would round twice. 1 + 2^-63 tells them apart. */
-  volatile long double one = 1.0L;
-  if (one + LDBL_EPSILON == 1.0L) return 0;
-  if (e10 < -27 || e10 > 27) return 0;
-  long double r = e10 >= 0 ? (long double)m * p10l[e10]
-                           : (long double)m / p10l[-e10];
-  int ex;
-  uint64_t bits = (uint64_t)ldexpl(frexpl(r, &ex), 64);
-  unsigned low = (unsigned)(bits & 0x7ff);
-  if (low >= 0x3ff && low <= 0x401) return 0;
-  *out = (double)r;
-  return 1;
-#else
-  (void)m, (void)e10, (void)out;
-  return 0;
-#endif
-}
-
-/* Clinger's fast path (W. D. Clinger, "How to read floating point numbers
- * accurately", PLDI 1990): a decimal m * 10^e with m < 10^15 < 2^53 and
- * |e| <= 22 has m and 10^|e| exact in binary64, so one IEEE multiplication
- * or division rounds it correctly: the same double as strtod gives. Only
- * sound if double expressions are evaluated in double (FLT_EVAL_METHOD 0:
- * SSE2, AArch64); elsewhere every number goes to strtod. Returns 1 and
- * *v, or 0 if the text is not of that simple form (then strtod decides). */
-static int fast_decimal(const char *s, size_t n, double *v) {
-  /* 15 digits, |e| <= 22: one double operation (above); 16..19 digits
-   * or |e| up to 27: extended_decimal; anything else: 0 (strtod). */
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0
-  static const double p10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
-                                 1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                                 1e12, 1e13, 1e14, 1e15, 1e16, 1e17,
-                                 1e18, 1e19, 1e20, 1e21, 1e22};
-  size_t i = 0;
-  int neg = 0, sig = 0, ndig = 0, e10 = 0;
-  uint64_t m = 0;
-  if (n > FIELD_MAX) return 0; /* keeps the digit counts small */
-  if (i < n && (s[i] == '+' || s[i] == '-')) neg = s[i++] == '-';
-  for (int frac = 0;; i++) {
-    if (i < n && s[i] == '.' && !frac) {
-      frac = 1;
-      continue;
-    }
-    if (i >= n || s[i] < '0' || s[i] > '9') break;
-    int d = s[i] - '0';
-    ndig++;
-    if (m != 0 || d != 0) {
-      if (++sig > 19) return 0; /* m < 10^19 < 2^64 */
-      m = m * 10 + (uint64_t)d;
-    }
-    if (frac) e10--;
-  }
-  if (ndig == 0) return 0;
-  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
-    int eneg = 0, ed = 0, ev = 0;
-    i++;
-    if (i < n && (s[i] == '+' || s[i] == '-')) eneg = s[i++] == '-';
-    for (; i < n && s[i] >= '0' && s[i] <= '9'; i++, ed++)
-      if (ev < 10000) ev = ev * 10 + (s[i] - '0');
-    if (ed == 0) return 0;
-    e10 += eneg ? -ev : ev;
-  }
-  if (i != n) return 0;
-  if (m == 0) {
-    *v = neg ? -0.0 : 0.0;
-    return 1;
-  }
-  double r;
-  if (sig <= 15 && e10 >= 0 && e10 <= 22) r = (double)m * p10[e10];
-  else if (sig <= 15 && e10 < 0 && e10 >= -22) r = (double)m / p10[-e10];
-  else if (!extended_decimal(m, e10, &r)) return 0;
-  *v = neg ? -r : r;
-  return 1;
-#else
-  (void)s, (void)n, (void)v;
-  return 0;
-#endif
-}
-
+/* A field as C's strtod reads it (correctly rounded, the "C" locale). */
 static int parse_number(span f, double *v) {
   if (f.n == 0) return NUM_EMPTY;
-  if (fast_decimal(f.s, f.n, v)) return NUM_OK;
   if (f.n > FIELD_MAX) return NUM_LONG;
   char buf[FIELD_MAX + 1], *end;
   memcpy(buf, f.s, f.n);

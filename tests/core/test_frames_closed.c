@@ -43,7 +43,6 @@
  *     closing chord): the curvature within its bars;
  *   bad input: the statuses and indices of frames.h; threads change no
  *     bit. */
-#define _POSIX_C_SOURCE 200809L /* setenv */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -52,6 +51,7 @@
 
 #include "check.h"
 #include "frenetkit/frames.h"
+#include "frenetkit/threads.h"
 #include "frenetkit/mat3.h"
 #include "frenetkit/quat.h"
 #include "frenetkit/vec3.h"
@@ -436,11 +436,11 @@ static void test_threads(void) {
   track k = make(&TREFOIL, 50000, 0.3, 0.0);
   fk_sample_opts o = opts(8, FK_SAMPLE_WINDOW_NONE, 1, TREFOIL.period);
   fk_frames a, b;
-  setenv("FRENETKIT_THREADS", "1", 1);
+  fk_threads_set(1);
   CHECK(fk_frames_from_samples(k.t, k.p, k.n, &o, &a, NULL) == FK_OK);
-  setenv("FRENETKIT_THREADS", "2", 1);
+  fk_threads_set(2);
   CHECK(fk_frames_from_samples(k.t, k.p, k.n, &o, &b, NULL) == FK_OK);
-  unsetenv("FRENETKIT_THREADS");
+  fk_threads_set(1);
   const size_t n = k.n;
   CHECK(memcmp(a.point, b.point, n * sizeof *a.point) == 0);
   CHECK(memcmp(a.curvature, b.curvature, n * sizeof *a.curvature) == 0);

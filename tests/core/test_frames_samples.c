@@ -20,7 +20,6 @@
  *     <T_x^2> = <T_y^2> = 0.4, T_z^2 = 0.2: 0.775 sigma and 0.894 sigma.
  *   AUTO widens the window for noisy data and its bar is not above NONE's;
  *   bad input gets the right status and index; threads change nothing. */
-#define _POSIX_C_SOURCE 200809L /* setenv */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -29,6 +28,7 @@
 
 #include "check.h"
 #include "frenetkit/frames.h"
+#include "frenetkit/threads.h"
 #include "frenetkit/vec3.h"
 
 #define SEED 20240612u
@@ -405,11 +405,11 @@ static void test_threads(void) {
   track k = make(&HELIX_LONG, 50000, 0.3, 0.0, 0);
   fk_sample_opts o = {.order = 8, .half_window = FK_SAMPLE_WINDOW_NONE};
   fk_frames a, b;
-  setenv("FRENETKIT_THREADS", "1", 1);
+  fk_threads_set(1);
   CHECK(fk_frames_from_samples(k.t, k.p, k.n, &o, &a, NULL) == FK_OK);
-  setenv("FRENETKIT_THREADS", "2", 1);
+  fk_threads_set(2);
   CHECK(fk_frames_from_samples(k.t, k.p, k.n, &o, &b, NULL) == FK_OK);
-  unsetenv("FRENETKIT_THREADS");
+  fk_threads_set(1);
   const size_t n = k.n;
   CHECK(memcmp(a.point, b.point, n * sizeof *a.point) == 0);
   CHECK(memcmp(a.curvature, b.curvature, n * sizeof *a.curvature) == 0);

@@ -22,7 +22,6 @@
  * closes, q(4 pi) = q(0). Every chunk boundary of 2 or 3 threads lies past
  * t = pi/2, where the lift has a < 0, so an unjoined chunk starts with the
  * wrong sign. */
-#define _POSIX_C_SOURCE 200809L /* setenv */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -32,20 +31,18 @@
 #include "frenetkit/curve.h"
 #include "frenetkit/frames.h"
 #include "frenetkit/quat.h"
+#include "frenetkit/threads.h"
 
 #define SAMPLES 100000 /* 5 chunks' worth: 2 and 3 threads both split it */
 #define ORDER 8
 
-/* The number of threads fk_frames_compute uses: today the environment
- * variable FRENETKIT_THREADS, read at every call (frames.h). The one place
- * to change if the core stops reading the environment. */
+/* The number of threads fk_frames_compute uses (threads.h). */
 static void use_threads(int n) {
-  char buf[16];
-  snprintf(buf, sizeof buf, "%d", n);
-  CHECK(setenv("FRENETKIT_THREADS", buf, 1) == 0);
+  fk_threads_set(n);
+  CHECK(fk_threads() == n);
 }
 
-static void use_default_threads(void) { CHECK(unsetenv("FRENETKIT_THREADS") == 0); }
+static void use_default_threads(void) { fk_threads_set(1); }
 
 /* The closed-form lift above, for the helix with radius a and rise c. */
 static fk_quat helix_lift(double a, double c, double t) {

@@ -329,8 +329,9 @@ static void test_text_forms(void) {
 }
 
 /* Random decimals, written as people and programs write them, must come
- * back as the same double strtod gives (bit for bit): both round correctly.
- * Covers the fast path (<= 15 digits, |exponent| <= 22) and strtod's. */
+ * back as the same double strtod gives on the field alone (bit for bit):
+ * the reader hands each whole field, trimmed and unquoted, to strtod, and
+ * nothing of its neighbours. */
 static void test_numbers_round_like_strtod(void) {
   enum { N = 100000 };
   size_t cap = (size_t)N * 3 * 40 + 16;

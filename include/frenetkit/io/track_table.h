@@ -51,7 +51,7 @@
  * separator); spaces and tabs around a field are ignored. Blank lines and
  * lines whose first non-blank character is '#' are skipped everywhere; the
  * first other line is the header. A UTF-8 byte order mark and CRLF line ends
- * are accepted. Numbers are read as C's strtod reads them in the "C" locale
+ * are accepted. Numbers are read by C's strtod in the "C" locale
  * (frenetkit never calls setlocale), correctly rounded; a value that
  * underflows becomes the nearest double (0 or subnormal), one that overflows
  * is an error (not finite).
@@ -125,13 +125,11 @@ extern "C" {
  * The message, one line "FILE:LINE: what is wrong" (see the list above) with
  * no trailing newline, goes to err (truncated to errlen - 1 bytes, always
  * NUL-terminated if errlen > 0; err may be NULL). Time O(len), one
- * allocation per column, none per row; numbers of up to 19 digits are
- * converted without strtod (Clinger's fast path, and an x87 extended path
- * that hands midpoints to strtod), the rest by strtod. Measured, 10^6
+ * allocation per column, none per row; numbers by strtod. Measured, 10^6
  * rows read from a file (fk_track_table_read), CPU time on the project's
- * shared 2-core machine under load: t,x,y,z with 6 decimals 0.4 s, with
- * 17 digits 0.8 s, NoLimits 2 (13 columns, 120 MB) 1.2 s, half of it the
- * kernel's first touch of the text and column memory. */
+ * shared 2-core machine under load (2026-12-22): t,x,y,z with 6 decimals
+ * 0.5 s, with 17 digits 0.7-1.1 s, a few % of `frenetkit track` on the
+ * same rows. */
 fk_status fk_track_table_parse(const char *text, size_t len, const char *name,
                                fk_track_format f, size_t min_points,
                                fk_track_table *out, char *err, size_t errlen);
