@@ -1,5 +1,4 @@
-/* The rotation catalog (rotation_curve.h): one entry per curves/rot_*.c. */
-#include <string.h>
+/* The rotation catalog (rotation_curve.h): one entry per curves/rotation/rot_*.c. */
 #include "frenetkit/rotation_curve.h"
 
 static const fk_curve *const rotation_catalog[] = {
@@ -15,8 +14,5 @@ const fk_curve *fk_rotation_catalog_at(int i) {
 }
 
 const fk_curve *fk_rotation_catalog_find(const char *name) {
-  if (name == NULL) return NULL;
-  for (int i = 0; i < fk_rotation_catalog_count(); i++)
-    if (strcmp(rotation_catalog[i]->name, name) == 0) return rotation_catalog[i];
-  return NULL;
+  return fk_curve_find(rotation_catalog, fk_rotation_catalog_count(), name);
 }

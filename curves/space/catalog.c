@@ -1,5 +1,6 @@
 /* The catalog: one entry per file in this folder. */
-#include <string.h>
+#include <stddef.h>
+
 #include "frenetkit/curve.h"
 
 extern const fk_curve fk_curve_helix, fk_curve_twisted_cubic, fk_curve_viviani,
@@ -16,22 +17,5 @@ const fk_curve *fk_catalog_at(int i) {
 }
 
 const fk_curve *fk_catalog_find(const char *name) {
-  for (int i = 0; i < fk_catalog_count(); i++)
-    if (strcmp(catalog[i]->name, name) == 0) return catalog[i];
-  return NULL;
-}
-
-int fk_curve_param_index(const fk_curve *c, const char *name) {
-  for (int i = 0; i < c->nparams; i++)
-    if (strcmp(c->params[i].name, name) == 0) return i;
-  return -1;
-}
-
-void fk_curve_default_params(const fk_curve *c, double *p) {
-  for (int i = 0; i < c->nparams; i++) p[i] = c->params[i].value;
-}
-
-double fk_curve_sample_t(double t0, double t1, long n, long i) {
-  double dt = (t1 - t0) / (double)(n - 1);
-  return 2 * i <= n - 1 ? t0 + (double)i * dt : t1 - (double)(n - 1 - i) * dt;
+  return fk_curve_find(catalog, fk_catalog_count(), name);
 }

@@ -4,13 +4,16 @@
  *   typedef struct fk_curve fk_curve;                 a self-describing definition
  *   const fk_curve *fk_catalog_find(const char *name);
  *   int fk_catalog_count(void);  const fk_curve *fk_catalog_at(int i);
+ *   const fk_curve *fk_curve_find(const fk_curve *const *list, int n,
+ *                                 const char *name);
  *   int fk_curve_param_index(const fk_curve *c, const char *name);
  *   void fk_curve_default_params(const fk_curve *c, double *p);
  *   double fk_curve_sample_t(double t0, double t1, long n, long i);
  *
  * A curve gives alpha(t) and nothing else: no hand-written derivatives. The
  * toolkit differentiates numerically (diff.h). Each catalog curve lives in
- * its own file under curves/.
+ * its own file under curves/space/ (the rotation curves: curves/rotation/);
+ * what they share is src/core/curve.c.
  */
 #ifndef FRENETKIT_CURVE_H
 #define FRENETKIT_CURVE_H
@@ -56,6 +59,10 @@ typedef struct fk_curve {
 const fk_curve *fk_catalog_find(const char *name);
 int fk_catalog_count(void);
 const fk_curve *fk_catalog_at(int i);
+/* The curve named name among list[0..n), or NULL (also for a NULL list or
+ * name): the lookup of both catalogs (fk_catalog_find,
+ * fk_rotation_catalog_find in rotation_curve.h). */
+const fk_curve *fk_curve_find(const fk_curve *const *list, int n, const char *name);
 int fk_curve_param_index(const fk_curve *c, const char *name);
 /* p[0..nparams-1] = the defaults. */
 void fk_curve_default_params(const fk_curve *c, double *p);

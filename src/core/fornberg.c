@@ -1,23 +1,25 @@
 #include "frenetkit/fornberg.h"
 
-int fk_fornberg_weights(double x0, const double *x, int n, int m, double *w) {
-  if (n < m + 1 || n > FK_FORNBERG_MAX_POINTS || m < 0 || m > FK_FORNBERG_MAX_DERIV)
-    return -1;
-  for (int i = 0; i < n; i++)
-    for (int j = 0; j < i; j++)
-      if (x[i] == x[j]) return -1;
+#include <math.h>
+#include <string.h>
 
+int fk_fornberg_table(double x0, const double *x, int n, int mmax, fk_fornberg_row *c, int snap,
+                      fk_fornberg_row *s) {
+  if (n < 1 || n > FK_FORNBERG_MAX_POINTS || mmax < 0 || mmax > FK_FORNBERG_MAX_DERIV) return -1;
   /* c[j][k]: weight of node j for derivative k, built up node by node
    * (Fornberg 1988, Table 1, with the memory layout of his 1998 SIAM note). */
-  double c[FK_FORNBERG_MAX_POINTS][FK_FORNBERG_MAX_DERIV + 1] = {{0}};
+  memset(c, 0, (size_t)n * sizeof *c);
   double c1 = 1.0, c4 = x[0] - x0;
+  int scaled = 1;
   c[0][0] = 1.0;
+  if (snap == 0 && s) memcpy(s, c, sizeof *c);
   for (int i = 1; i < n; i++) {
-    int mn = i < m ? i : m;
+    int mn = i < mmax ? i : mmax;
     double c2 = 1.0, c5 = c4;
     c4 = x[i] - x0;
     for (int j = 0; j < i; j++) {
       double c3 = x[i] - x[j];
+      if (c3 == 0.0) return -1;
       c2 *= c3;
       if (j == i - 1) {
         for (int k = mn; k >= 1; k--)
@@ -29,7 +31,22 @@ int fk_fornberg_weights(double x0, const double *x, int n, int m, double *w) {
       c[j][0] = c4 * c[j][0] / c3;
     }
     c1 = c2;
+    scaled = scaled && isnormal(c1); /* else spacings far from 1: the weights lose accuracy */
+    if (i == snap && s) memcpy(s, c, (size_t)(i + 1) * sizeof *c);
   }
+  for (int j = 0; j < n; j++)
+    for (int k = 0; k <= mmax; k++)
+      if (!isfinite(c[j][k])) return 1;
+  return scaled ? 0 : 1;
+}
+
+int fk_fornberg_weights(double x0, const double *x, int n, int m, double *w) {
+  if (n < m + 1 || n > FK_FORNBERG_MAX_POINTS || m < 0 || m > FK_FORNBERG_MAX_DERIV)
+    return -1;
+  fk_fornberg_row c[FK_FORNBERG_MAX_POINTS];
+  /* 1 (products of the spacings out of range) still gives the weights, as
+   * they are: the caller's bars judge them */
+  if (fk_fornberg_table(x0, x, n, m, c, -1, NULL) < 0) return -1;
   for (int j = 0; j < n; j++) w[j] = c[j][m];
   return 0;
 }

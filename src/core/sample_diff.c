@@ -1,5 +1,7 @@
 #include "frenetkit/sample_diff.h"
 
+#include "frenetkit/fornberg.h"
+
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
@@ -192,46 +194,18 @@ static int fit_basis(const double *v, int nn, int deg, double *qa, double *qb, d
   return stieltjes(v, nn, deg, qa, qb, w, ldw, snap, snap_deg);
 }
 
-/* Interpolation weights (Fornberg, Math. Comp. 51 (1988), and SIAM Review
- * 40 (1998)): for the derivatives m = 0..3 at v = 0 of the interpolant on
- * the nodes v[ord[0..M]], taken in that order, C[j][m] for node ord[j].
- * The recurrence adds one node at a time, so after node ord[snap] the
- * weights of the interpolant on the first snap + 1 nodes are at hand: they
- * are copied to S (if S is not NULL). With the nodes taken by distance
- * from 0 (centre_out) the first snap + 1 are the nearest, and one pass
- * gives both the degree g and the degree g + 2 interpolants. O(M^2), no
- * basis. Returns 0, or -1 if two nodes coincide or a weight is not finite
- * (nodes many orders of magnitude apart in spacing). */
-static int fornberg(const double *v, const int *ord, int M, double (*C)[4], int snap,
-                    double (*S)[4]) {
-  memset(C, 0, (size_t)(M + 1) * sizeof *C);
-  C[0][0] = 1.0;
-  double c1 = 1.0, c4 = v[ord[0]];
-  if (snap == 0 && S) memcpy(S, C, sizeof *C);
-  for (int i = 1; i <= M; i++) {
-    const int mn = i < 3 ? i : 3;
-    const double xi = v[ord[i]], c5 = c4;
-    double c2 = 1.0;
-    c4 = xi;
-    for (int j = 0; j < i; j++) {
-      const double c3 = xi - v[ord[j]];
-      if (c3 == 0.0) return -1;
-      c2 *= c3;
-      if (j == i - 1)
-        for (int k = mn; k >= 0; k--)
-          C[i][k] = c1 * ((k ? k * C[i - 1][k - 1] : 0.0) - c5 * C[i - 1][k]) / c2;
-      const double ic3 = 1.0 / c3;
-      for (int k = mn; k >= 1; k--) C[j][k] = (c4 * C[j][k] - k * C[j][k - 1]) * ic3;
-      C[j][0] = c4 * C[j][0] * ic3;
-    }
-    c1 = c2;
-    if (!isnormal(c1)) return -1;
-    if (i == snap && S) memcpy(S, C, (size_t)(i + 1) * sizeof *C);
-  }
-  for (int j = 0; j <= M; j++)
-    for (int k = 0; k < 4; k++)
-      if (!isfinite(C[j][k])) return -1;
-  return 0;
+/* Interpolation weights (fornberg.h) for the derivatives m = 0..3 at v = 0
+ * of the interpolant on the nodes v[ord[0..M]], taken in that order:
+ * C[j][m] for node ord[j], and after node ord[snap] those of the first
+ * snap + 1 in S (if not NULL). With the nodes taken by distance from 0
+ * (centre_out) the first snap + 1 are the nearest, and one pass gives both
+ * the degree g and the degree g + 2 interpolants. -1 also where the table
+ * is not to be trusted (nodes many orders of magnitude apart in spacing). */
+static int fornberg(const double *v, const int *ord, int M, fk_fornberg_row *C, int snap,
+                    fk_fornberg_row *S) {
+  double x[FK_SAMPLE_MAX_DEGREE + 3];
+  for (int i = 0; i <= M; i++) x[i] = v[ord[i]];
+  return fk_fornberg_table(0.0, x, M + 1, 3, C, snap, S) == 0 ? 0 : -1;
 }
 
 /* The indices 0..nn-1 of the nodes v (increasing) by distance from 0,
@@ -268,7 +242,7 @@ int fk_sample_weights(const double *t, size_t nn, double t0, int degree, int m, 
   int st;
   if (nn == (size_t)degree + 1) {
     int ord[FK_SAMPLE_MAX_DEGREE + 3];
-    double C[FK_SAMPLE_MAX_DEGREE + 3][4];
+    fk_fornberg_row C[FK_SAMPLE_MAX_DEGREE + 3];
     centre_out(v, (int)nn, nearest_zero(v, (int)nn), ord);
     st = fornberg(v, ord, degree, C, -1, NULL);
     for (int j = 0; j <= degree && st == 0; j++)
@@ -342,7 +316,7 @@ static int window_weights(const double *v, int N, int g, int none, double *wg, d
                           int ld, double *qa, double *qb) {
   if (!none) return fit_basis(v, N, g + 2, qa, qb, wq, ld, wg, g);
   int ord[FK_SAMPLE_MAX_DEGREE + 3];
-  double C[FK_SAMPLE_MAX_DEGREE + 3][4], S[FK_SAMPLE_MAX_DEGREE + 3][4];
+  fk_fornberg_row C[FK_SAMPLE_MAX_DEGREE + 3], S[FK_SAMPLE_MAX_DEGREE + 3];
   centre_out(v, N, nearest_zero(v, N), ord);
   if (fornberg(v, ord, g + 2, C, g, S) != 0) return -1;
   for (int m = 0; m < 4; m++) memset(wg + m * ld, 0, (size_t)N * sizeof *wg);
