@@ -16,6 +16,7 @@
  *   const char *fk_track_parameter_name(fk_track_parameter p);
  *   const char *fk_track_time_state_text(fk_track_time_state s);
  *   fk_vec3 fk_track_quantum(const fk_vec3 *p, size_t n);
+ *   fk_vec3 fk_track_slow_quantum(const fk_track_table *t, fk_vec3 q);
  *
  * A fix is a row of the table: a position p (x, y, z; for geodetic tables
  * lat, lon, h) with, where the table has a time column, a time. p.x and p.y
@@ -177,6 +178,13 @@ const char *fk_track_time_state_text(fk_track_time_state s);
  * which no derivative sees). Half of it bounds each value's rounding (fk_sample_opts'
  * half_quantum after the map to the track's coordinates). n = 0: zeros. */
 fk_vec3 fk_track_quantum(const fk_vec3 *p, size_t n);
+
+/* q (a quantum per coordinate, fk_track_quantum) kept where that coordinate
+ * of t's points changes slowly, by less than 10 quanta from fix to fix at
+ * more than a tenth of the fixes (a height on a gentle grade, whose
+ * rounding errors are alike over many fixes, so a fit does not average
+ * them as it averages noise), and 0 elsewhere. */
+fk_vec3 fk_track_slow_quantum(const fk_track_table *t, fk_vec3 q);
 
 #ifdef __cplusplus
 }

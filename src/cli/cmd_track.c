@@ -35,7 +35,9 @@
 #include "commands.h"
 #include "frenetkit/geo/geo.h"
 #include "frenetkit/sample_diff.h"
+#include "frenetkit/track_fit.h"
 #include "frenetkit/track_fixes.h"
+#include "frenetkit/track_loop.h"
 #include "frenetkit/io/track_table.h"
 #include "frenetkit/vec3.h"
 #include "rider_arrays.h"
@@ -117,8 +119,7 @@ typedef struct track_curve {
   size_t index;
   fk_track_table tab;
   fk_track_fixes fixes;
-  const char *parameter; /* "time", "chord_length", "fitted_chord_length" */
-  long fitted_fault;     /* > 0: the line where the fitted chord was zero */
+  fk_track_fit fit;      /* the parameter fitted on (track_fit.h) */
   char name[300];        /* the output base */
   char what[400];        /* track_input's description; "" for a table */
   char label[FK_PATH_MAX + 64]; /* messages: FILE, or FILE:LINE: segment K of N */
@@ -135,11 +136,8 @@ typedef struct track_curve {
   /* the loop (close_track) */
   int closed;            /* fitted as one period of a closed curve */
   const char *closed_by; /* "option" (--closed), "auto", or NULL (open) */
-  int last_repeats;      /* the last fix repeats the first within the noise */
   int appended;          /* the first fix was appended after the last */
-  double ends_apart;     /* |p_last - p_first| before closing, metres */
-  double ends_noise;     /* the noise bound it was held against, metres */
-  double median_chord;   /* of the fixes, metres */
+  fk_track_ends ends;    /* before closing, metres (track_loop.h) */
 } track_curve;
 
 /* The file's name without folders and extension: the default base name. */
@@ -327,23 +325,10 @@ static int to_enu(const char *path, const fk_geo_enu *enu, fk_track_table *tab) 
   return 0;
 }
 
-/* 1 if coordinate c changes by less than 10 quanta q from fix to fix at
- * more than a tenth of the fixes: a slowly changing value (a height on a
- * gentle grade), whose rounding errors are alike over many fixes. */
-static int slowly_changing(const fk_track_table *tab, int c, double q) {
-  size_t slow = 0;
-  for (size_t i = 1; i < tab->n; i++) {
-    const fk_vec3 a = tab->p[i], b = tab->p[i - 1];
-    const double d = c == 0 ? a.x - b.x : c == 1 ? a.y - b.y : a.z - b.z;
-    slow += fabs(d) < 10 * q;
-  }
-  return q > 0 && 10 * slow > tab->n;
-}
-
 /* The rounding bound of a GPS log's coordinates (fk_sample_opts'
  * half_quantum): half the quantum of the coordinates as read (lat, lon to
  * 1e-6 or 1e-8 degrees, heights to 1 m or 1 cm), where they change slowly
- * (slowly_changing; elsewhere the rounding errors of successive fixes are
+ * (fk_track_slow_quantum; elsewhere the rounding errors of successive fixes are
  * independent, and the measured noise covers them as it covers the
  * rounding of every table), through the map to east-north-up metres: its
  * Jacobian at the first fix, by differences of one quantum (the map is
@@ -355,9 +340,7 @@ static int rounding_bound(const fk_geo_enu *enu, const fk_track_table *tab, fk_v
                           fk_vec3 *half) {
   *half = (fk_vec3){0, 0, 0};
   if (!enu) return 0;
-  if (!slowly_changing(tab, 0, q.x)) q.x = 0;
-  if (!slowly_changing(tab, 1, q.y)) q.y = 0;
-  if (!slowly_changing(tab, 2, q.z)) q.z = 0;
+  q = fk_track_slow_quantum(tab, q);
   const fk_vec3 g = tab->p[0], step[3] = {{q.x, 0, 0}, {0, q.y, 0}, {0, 0, q.z}};
   fk_vec3 e0, e, sum = {0, 0, 0};
   if (fk_geo_enu_forward(enu, g.x, g.y, g.z, &e0, NULL) != FK_OK) return -1;
@@ -371,144 +354,27 @@ static int rounding_bound(const fk_geo_enu *enu, const fk_track_table *tab, fk_v
   return 0;
 }
 
-/* The cumulative chord length of p from 0; 0, or the first i (>= 1) whose
- * chord does not advance it (it cannot be a parameter then). */
-static size_t chords(const fk_vec3 *p, size_t n, double *t) {
-  t[0] = 0;
-  for (size_t i = 1; i < n; i++) {
-    t[i] = t[i - 1] + fk_vec3_dist(p[i], p[i - 1]);
-    if (!(t[i] > t[i - 1])) return i;
-  }
-  return 0;
-}
-
 /* ---- closed circuits -------------------------------------------------------- */
 
-/* The last fix repeats the first "within the noise" when |p_last -
- * p_first| is at most ENDS_NOISE_K times the deviation of the difference
- * of two independent fixes, sqrt(|sigma_first|^2 + |sigma_last|^2) with
- * sigma the noise measured per component over the first and the last 64
- * fixes (the probes of sample_diff.h at order 2, the least affected by
- * the track's own shape), plus twice the rounding bound (each end may be
- * off by it), AND at most half the median chord. K = 4: for Gaussian
- * noise alike in the components, |d|^2 over that variance is chi-square
- * with 3 degrees of freedom divided by 3, which exceeds K^2 = 16 with
- * probability 2e-10; that leaves room for the noise level's own error
- * (~10% from 64 probes) and for a receiver's bias drifting between the
- * start and the finish. Half a chord: a last fix nearer the first than
- * half a step is where the first is, not where the sample after the last
- * would be (a step on); without it a genuine last sample a step before
- * the start is taken for a repeat wherever the noise bound exceeds a step
- * (tests/cli/test_cmd_track_closed.py's loop: 0.3 m of noise, the last fix
- * 2.0 m before the first, the bound 2.7 m), and moving it onto the first
- * would fold two steps into one. */
-#define ENDS_NOISE_K 4.0
-#define ENDS_CHORDS 0.5
-/* --closed on ends further apart than this many median chords: the
- * closing step is a jump, and the summary says so (a step up to 3 times
- * the usual one is a speed change or a dropped fix). */
-#define ENDS_FAR_STEPS 3.0
-
-static int cmp_double(const void *a, const void *b) {
-  const double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-/* a (n entries of size bytes) with room for one more; NULL stays NULL.
- * Where that fails, *ok becomes 0 and a is returned (still the table's). */
-static void *grow(void *a, size_t size, size_t n, int *ok) {
-  if (!a || !*ok) return a;
-  void *b = realloc(a, (n + 1) * size);
-  if (!b) *ok = 0;
-  return b ? b : a;
-}
-
-/* The median of the positive differences of x[0..n) (n >= 2), 0 if none;
- * sorts scratch[0..n-1). */
-static double median_step(const double *x, size_t n, double *scratch) {
-  size_t m = 0;
-  for (size_t i = 1; i < n; i++)
-    if (x[i] - x[i - 1] > 0) scratch[m++] = x[i] - x[i - 1];
-  if (!m) return 0;
-  qsort(scratch, m, sizeof *scratch, cmp_double);
-  return scratch[m / 2];
-}
-
-/* Whether the track is a closed circuit, and if so its loop closed in the
- * table (after cleaning and the conversion to metres): --closed, or
- * (without --open) a last fix that repeats the first within the noise
- * (above). A closed track ends with the first fix again, one period on,
- * which frames.h's closed fit takes as the repeat of sample 0 (its results
- * are sample 0's: the polyline, the frames and the lift close, and the
- * report gives the closure and the RMF holonomy). The period follows:
- *   - the last fix repeats the first: it is the repeat, at its own time
- *     (the time the loop took) with the first fix's position exactly;
- *   - else (--closed only) the first fix is appended after the last, at
- *     the last time plus the median time step (the receiver's rate) and
- *     with the arc length the closing chord; the summary says how far the
- *     ends are apart (a jump the fit has to cross if they are far).
- * 0, or -1 after a message. */
+/* Whether the track is a closed circuit (after cleaning and the conversion
+ * to metres): --closed, or (without --open) a last fix that repeats the
+ * first within the noise (track_loop.h), and if so its loop closed in the
+ * table. 0, or -1 after a message. */
 static int close_track(track_curve *c, size_t min_points) {
-  fk_track_table *tab = &c->tab;
-  const size_t n = tab->n, nb = (n + 63) / 64;
-  if (n < min_points) return 0; /* enough() says so */
-  double *t = malloc(n * sizeof *t), *d = malloc(n * sizeof *d);
-  fk_vec3 *bs = malloc(nb * sizeof *bs);
-  if (!t || !d || !bs) {
-    free(t);
-    free(d);
-    free(bs);
+  if (c->tab.n < min_points) return 0; /* enough() says so */
+  const int timed = c->fixes.parameter == FK_TRACK_PARAMETER_TIME;
+  if (fk_track_ends_measure(&c->tab, timed, c->smooth.half_quantum, &c->ends) != FK_OK) {
     message_error("out of memory");
     return -1;
   }
-  const int timed = c->fixes.parameter == FK_TRACK_PARAMETER_TIME;
-  double dt = 0;
-  if (timed) dt = median_step(tab->time, n, d);
-  t[0] = 0;
-  for (size_t i = 1; i < n; i++) t[i] = t[i - 1] + fk_vec3_dist(tab->p[i], tab->p[i - 1]);
-  c->median_chord = median_step(t, n, d);
-  int probes = 1; /* the parameter increases: the probes can measure */
-  if (timed) /* from the first fix, as fit() counts (date-times are ~1.8e9 s) */
-    for (size_t i = 0; i < n; i++) t[i] = tab->time[i] - tab->time[0];
-  for (size_t i = 1; i < n; i++) probes = probes && t[i] > t[i - 1];
-  c->ends_apart = fk_vec3_dist(tab->p[n - 1], tab->p[0]);
-  c->ends_noise = 2 * fk_vec3_norm(c->smooth.half_quantum);
-  if (probes) {
-    fk_sample_pool_noise(t, tab->p, n, 2, bs, NULL);
-    const fk_vec3 a = bs[0], b = bs[nb - 1];
-    c->ends_noise += ENDS_NOISE_K * sqrt(fk_vec3_dot(a, a) + fk_vec3_dot(b, b));
-  }
-  free(t);
-  free(d);
-  free(bs);
-  c->last_repeats = c->ends_apart <= c->ends_noise &&
-                    c->ends_apart <= ENDS_CHORDS * c->median_chord;
-  c->closed = c->o->closed > 0 || (c->o->closed == 0 && c->last_repeats);
+  c->closed = c->o->closed > 0 || (c->o->closed == 0 && c->ends.last_repeats);
   c->closed_by = !c->closed ? NULL : c->o->closed > 0 ? "option" : "auto";
   if (!c->closed) return 0;
-  size_t last = n - 1;
-  if (!c->last_repeats) {
-    int ok = 1;
-    tab->time = grow(tab->time, sizeof *tab->time, n, &ok);
-    tab->p = grow(tab->p, sizeof *tab->p, n, &ok);
-    tab->front = grow(tab->front, sizeof *tab->front, n, &ok);
-    tab->left = grow(tab->left, sizeof *tab->left, n, &ok);
-    tab->up = grow(tab->up, sizeof *tab->up, n, &ok);
-    tab->line = grow(tab->line, sizeof *tab->line, n, &ok);
-    if (!ok) {
-      message_error("out of memory");
-      return -1;
-    }
-    last = n;
-    tab->n = n + 1;
-    c->appended = 1;
-    if (tab->time) tab->time[last] = tab->time[n - 1] + dt;
-    tab->line[last] = tab->line[0];
+  c->appended = !c->ends.last_repeats;
+  if (fk_track_loop_close(&c->tab, &c->ends) != FK_OK) {
+    message_error("out of memory");
+    return -1;
   }
-  tab->p[last] = tab->p[0];
-  if (tab->front) tab->front[last] = tab->front[0];
-  if (tab->left) tab->left[last] = tab->left[0];
-  if (tab->up) tab->up[last] = tab->up[0];
   return 0;
 }
 
@@ -527,79 +393,30 @@ static int fit_error(const track_curve *c, fk_status st, size_t min_points) {
   return -1;
 }
 
-/* The frames of c on its parameter. Time: one fit. Arc length: the first
- * fit on the chord length of the points, then, where it smoothed, the final
- * fit on the chord length of its fitted positions: the noise of the points
- * is in their chords (a chord of noisy points is longer than the curve's
- * by ~sigma^2 / h and jitters by ~sigma), not in the smooth curve's, and a
- * parameter with the noise in it moves the points along the curve
- * (sample_diff.h, "Parameter"). The chord of the fitted positions is the
- * arc length to O(h^2 kappa^2) relative, which no frame depends on (they
- * are invariant under a change of parameter); only its smoothness matters.
- * Without smoothing the fitted positions are the points to rounding, and
- * the second fit would be the first. */
+/* The frames of c on its time or arc length (track_fit.h). 0, or -1 after
+ * a message. */
 static int fit(track_curve *c, size_t min_points) {
   const fk_track_table *tab = &c->tab;
-  const size_t n = tab->n;
-  double *t = malloc(n * sizeof *t), *t2 = NULL;
-  int rc = -1;
-  if (!t) {
-    message_error("out of memory");
-    return -1;
-  }
-  fk_status st;
-  c->time_origin = NAN;
-  if (c->fixes.parameter == FK_TRACK_PARAMETER_TIME) {
-    /* Date-time stamps (seconds since 1970, ~1.8e9 in 2026) count from the
-     * first fix, which the report names: t = 12.4 s reads better than
-     * t = 1777629612.4, and the differences are exact (Sterbenz). */
-    if (tab->time[0] >= DATE_TIME_MIN) c->time_origin = tab->time[0];
-    for (size_t i = 0; i < n; i++)
-      t[i] = isnan(c->time_origin) ? tab->time[i] : tab->time[i] - c->time_origin;
-    c->parameter = "time";
-  } else {
-    size_t bad = chords(tab->p, n, t);
-    if (bad) {
-      message_error("%s:%ld: the chord from line %ld is too short to advance the arc length "
-                   "(%.3g m at %.17g m)", c->o->path, tab->line[bad], tab->line[bad - 1],
-                   fk_vec3_dist(tab->p[bad], tab->p[bad - 1]), t[bad - 1]);
-      goto done;
-    }
-    c->parameter = "chord_length";
-  }
-  /* closed (close_track): the last sample is the first's repeat, one
-   * period on, and the period is exactly the span the fit sees */
+  const int timed = c->fixes.parameter == FK_TRACK_PARAMETER_TIME;
+  /* Date-time stamps (seconds since 1970, ~1.8e9 in 2026) count from the
+   * first fix, which the report names: t = 12.4 s reads better than
+   * t = 1777629612.4, and the differences are exact (Sterbenz). */
+  c->time_origin = timed && tab->time[0] >= DATE_TIME_MIN ? tab->time[0] : NAN;
   c->smooth.closed = c->closed;
-  c->smooth.period = c->closed ? t[n - 1] - t[0] : 0;
-  st = fk_frames_from_samples_into(t, tab->p, &c->smooth, &c->a.frames, &c->info);
-  if (st != FK_OK && st != FK_EDEGENERATE) goto fail;
-  if (c->fixes.parameter != FK_TRACK_PARAMETER_TIME && c->info.smoothed) {
-    if (!(t2 = malloc(n * sizeof *t2))) {
-      message_error("out of memory");
-      goto done;
-    }
-    size_t bad = chords(c->a.frames.point, n, t2);
-    if (bad) {
-      c->fitted_fault = tab->line[bad]; /* keep the first fit, and say so */
-    } else {
-      c->parameter = "fitted_chord_length";
-      if (c->closed) c->smooth.period = t2[n - 1] - t2[0];
-      st = fk_frames_from_samples_into(t2, tab->p, &c->smooth, &c->a.frames, &c->info);
-    }
-  }
+  fk_status st = fk_track_frames(tab, timed, c->time_origin, &c->smooth, &c->a.frames, &c->info,
+                                 &c->fit);
   /* No sample with a frame (a straight road, or noise that hides every
    * turn) is not a refusal: the tangents, speeds, stops and bars are still
    * what the data say, and the report says that no curvature is resolved. */
-  if (st == FK_OK || st == FK_EDEGENERATE) {
-    rc = 0;
-    goto done;
+  if (st == FK_OK || st == FK_EDEGENERATE) return 0;
+  const size_t bad = c->fit.bad_chord;
+  if (st == FK_EINVAL && bad < tab->n) {
+    message_error("%s:%ld: the chord from line %ld is too short to advance the arc length "
+                  "(%.3g m at %.17g m)", c->o->path, tab->line[bad], tab->line[bad - 1],
+                  fk_vec3_dist(tab->p[bad], tab->p[bad - 1]), c->fit.bad_chord_at);
+    return -1;
   }
-fail:
-  fit_error(c, st, min_points);
-done:
-  free(t);
-  free(t2);
-  return rc;
+  return fit_error(c, st, min_points);
 }
 
 /* ---- the report's "track" section ----------------------------------------- */
@@ -624,7 +441,7 @@ static void track_json(FILE *f, const void *ctx) {
   fprintf(f, "\"track\": {\"format\": \"%s\", \"points\": %zu, \"points_read\": %zu, ",
           format_name(c), c->tab.n - (size_t)c->appended, r->n_in);
   fprintf(f, "\"parameter\": \"%s\", \"parameter_asked\": \"%s\", \"time_stamps\": ",
-          c->parameter, fk_track_parameter_name(c->o->parameter));
+          fk_track_fit_parameter_name(c->fit.parameter), fk_track_parameter_name(c->o->parameter));
   json_str(f, fk_track_time_state_text(r->time));
   if (c->smooth.order == FK_SAMPLE_ORDER_AUTO) fputs(", \"order\": \"auto\"", f);
   else fprintf(f, ", \"order\": %d", c->smooth.order);
@@ -667,12 +484,12 @@ static void track_json(FILE *f, const void *ctx) {
   if (c->closed_by) json_str(f, c->closed_by);
   else fputs("null", f);
   fprintf(f, ", \"last_repeats_first\": %s, \"ends_apart\": ",
-          c->last_repeats ? "true" : "false");
-  json_num(f, c->ends_apart);
+          c->ends.last_repeats ? "true" : "false");
+  json_num(f, c->ends.apart);
   fputs(", \"ends_noise_bound\": ", f);
-  json_num(f, c->ends_noise);
+  json_num(f, c->ends.noise);
   fputs(", \"median_chord\": ", f);
-  json_num(f, c->median_chord);
+  json_num(f, c->ends.median_chord);
   fputs(", \"period\": ", f);
   if (c->closed) json_num(f, c->smooth.period);
   else fputs("null", f);
@@ -693,10 +510,10 @@ static void track_json(FILE *f, const void *ctx) {
   fputs("}}", f);
 }
 
-static const char *param_words(const char *p) {
-  return !strcmp(p, "time")                  ? "time"
-         : !strcmp(p, "fitted_chord_length") ? "arc length (of the fitted curve)"
-                                             : "arc length (chords of the points)";
+static const char *param_words(fk_track_fit_parameter p) {
+  return p == FK_TRACK_FIT_TIME                    ? "time"
+         : p == FK_TRACK_FIT_FITTED_CHORD_LENGTH ? "arc length (of the fitted curve)"
+                                                  : "arc length (chords of the points)";
 }
 
 /* "N fix(es) ... (first line L[, ... line M])" */
@@ -712,23 +529,23 @@ static void summary_event(FILE *f, int *first, const char *what_one, const char 
 
 /* The loop's line (close_track): how it was closed, or why not. */
 static void closed_summary(FILE *f, const track_curve *c) {
-  const double gap = c->ends_apart, bound = c->ends_noise;
-  const double steps = c->median_chord > 0 ? gap / c->median_chord : 0;
+  const double gap = c->ends.apart, bound = c->ends.noise;
+  const double steps = c->ends.median_chord > 0 ? gap / c->ends.median_chord : 0;
   const char *head = "  closed          ", *more = "\n                  ";
   if (!c->closed) {
-    if (c->last_repeats)
+    if (c->ends.last_repeats)
       fprintf(f, "%sno (--open), though the last fix repeats the first within the%s"
                  "noise (%.3g m apart, within %.3g m)\n", head, more, gap, bound);
     return;
   }
-  if (c->last_repeats && !strcmp(c->closed_by, "auto"))
+  if (c->ends.last_repeats && !strcmp(c->closed_by, "auto"))
     fprintf(f, "%sthe last fix repeats the first within the noise (%.3g m apart,%s"
                "within %.3g m): taken as closed, every fit wraps around the ends%s"
                "(--open fits it open)\n", head, gap, more, bound, more);
-  else if (c->last_repeats)
+  else if (c->ends.last_repeats)
     fprintf(f, "%s--closed; the last fix repeats the first within the noise (%.3g m%s"
                "apart, within %.3g m): it closes the loop\n", head, gap, more, bound);
-  else if (steps <= ENDS_FAR_STEPS)
+  else if (steps <= FK_TRACK_ENDS_FAR_STEPS)
     fprintf(f, "%s--closed: the ends are %.3g m apart (%.2g median steps); the first%s"
                "fix is repeated after the last to close the loop\n", head, gap, steps, more);
   else
@@ -747,7 +564,7 @@ static void track_summary(FILE *f, const void *ctx) {
   fprintf(f, "  track           %s: %s points (%s), parameter %s, window %ld samples%s,\n"
              "                  noise (%.3g, %.3g, %.3g)\n",
           c->o->path, n_text, c->what[0] ? c->what : format_name(c),
-          param_words(c->parameter), 2 * c->info.half_window + 1,
+          param_words(c->fit.parameter), 2 * c->info.half_window + 1,
           c->info.smoothed ? " (least squares)" : "", c->info.noise.x, c->info.noise.y,
           c->info.noise.z);
   closed_summary(f, c);
@@ -785,9 +602,9 @@ static void track_summary(FILE *f, const void *ctx) {
     time_reason(r, why, sizeof why);
     fprintf(f, "  parameter       the arc length: %s\n", why);
   }
-  if (c->fitted_fault > 0)
+  if (c->fit.fitted_fault < c->tab.n)
     fprintf(f, "  parameter       the chords of the points: the fitted curve's chord is zero at "
-               "line %ld\n", c->fitted_fault);
+               "line %ld\n", c->tab.line[c->fit.fitted_fault]);
 }
 
 /* ---- the command ------------------------------------------------------------ */

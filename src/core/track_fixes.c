@@ -230,3 +230,19 @@ fk_vec3 fk_track_quantum(const fk_vec3 *p, size_t n) {
   }
   return (fk_vec3){q[0], q[1], q[2]};
 }
+
+/* The fixes at which coordinate c moves by less than 10 quanta q. */
+static int slowly_changing(const fk_track_table *tab, int c, double q) {
+  size_t slow = 0;
+  for (size_t i = 1; i < tab->n; i++) {
+    const fk_vec3 a = tab->p[i], b = tab->p[i - 1];
+    const double d = c == 0 ? a.x - b.x : c == 1 ? a.y - b.y : a.z - b.z;
+    slow += fabs(d) < 10 * q;
+  }
+  return q > 0 && 10 * slow > tab->n;
+}
+
+fk_vec3 fk_track_slow_quantum(const fk_track_table *t, fk_vec3 q) {
+  return (fk_vec3){slowly_changing(t, 0, q.x) ? q.x : 0, slowly_changing(t, 1, q.y) ? q.y : 0,
+                   slowly_changing(t, 2, q.z) ? q.z : 0};
+}
