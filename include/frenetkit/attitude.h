@@ -11,6 +11,7 @@
  *                               double *theta, double *phi,
  *                               unsigned char *lock);
  *   double fk_attitude_compass_deg(double psi);
+ *   int fk_attitude_wings_level(fk_vec3 nose, fk_vec3 *left, fk_vec3 *up);
  *
  * ======================================================================
  *  CONVENTION (section 23.6). The reference frame F0 is x east, y north,
@@ -93,6 +94,14 @@ fk_status fk_attitude_along(const fk_vec3 *nose, const fk_vec3 *left,
  * [0, 360): 90 - psi (deg), reduced. psi = pi gives 270 (runway 27L).
  * NaN for non-finite psi. */
 double fk_attitude_compass_deg(double psi);
+
+/* The wings-level body frame of a nose direction (unit, east-north-up):
+ * up = the vertical (0, 0, 1) without its nose part, normalised, and
+ * left = up x nose, so the roll is 0 (section 23.6's frame of a path
+ * flown without bank). Returns 0, or -1 where the nose is vertical (no
+ * wings-level frame: *up and *left are 0, and fk_attitude_along flags
+ * such a frame). */
+int fk_attitude_wings_level(fk_vec3 nose, fk_vec3 *left, fk_vec3 *up);
 
 #ifdef __cplusplus
 }

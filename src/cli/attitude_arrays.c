@@ -44,11 +44,8 @@ int fk_add_attitude_arrays(fk_analysis *a, const fk_vec3 *up, const fk_vec3 *lef
     if (up && left) {
       uw[i] = to_local(&A, up[i]);
       lw[i] = to_local(&A, left[i]);
-    } else { /* wings level: the vertical without its T part */
-      fk_vec3 z = {0, 0, 1};
-      /* a vertical nose has no wings-level frame: uw = 0, flagged below */
-      fk_vec3_unit(fk_vec3_sub(z, fk_vec3_scale(nose[i], nose[i].z)), &uw[i]);
-      lw[i] = fk_vec3_cross(uw[i], nose[i]);
+    } else { /* a vertical nose has no wings-level frame: 0, flagged below */
+      fk_attitude_wings_level(nose[i], &lw[i], &uw[i]);
     }
   }
   /* FK_EDEGENERATE: some frames are not rotations (a vertical T without a

@@ -17,6 +17,7 @@
 #include "frenetkit/geo/geo.h"
 #include "frenetkit/rider.h"
 #include "frenetkit/sample_diff.h"
+#include "frenetkit/so3.h"
 #include "frenetkit/vec3.h"
 #include "rider_arrays.h"
 
@@ -160,8 +161,7 @@ static int measure(const fk_analysis *a, const fk_aircraft_path *p, const fk_vec
     max_dev(g->dev_local, 1, pitch[i], s->theta);
     max_dev(g->dev_local, 2, roll[i], s->phi);
     /* the angle of the rotation R from F0 to the local frame */
-    fk_vec3 w = {R.m[2][1] - R.m[1][2], R.m[0][2] - R.m[2][0], R.m[1][0] - R.m[0][1]};
-    double rot = atan2(fk_vec3_norm(w) / 2, (R.m[0][0] + R.m[1][1] + R.m[2][2] - 1) / 2) * deg;
+    double rot = fk_vec3_norm(fk_so3_log(R)) * deg;
     if (rot > g->rotation) g->rotation = rot;
     g->samples++;
   }

@@ -61,3 +61,13 @@ double fk_attitude_compass_deg(double psi) {
   if (h >= 360.0) h -= 360.0;
   return h;
 }
+
+int fk_attitude_wings_level(fk_vec3 nose, fk_vec3 *left, fk_vec3 *up) {
+  const fk_vec3 z = {0, 0, 1};
+  if (!fk_vec3_unit(fk_vec3_sub(z, fk_vec3_scale(nose, nose.z)), up)) {
+    *up = *left = (fk_vec3){0, 0, 0};
+    return -1;
+  }
+  *left = fk_vec3_cross(*up, nose);
+  return 0;
+}

@@ -215,7 +215,32 @@ static void test_banked_climbing_turn(void) {
   fk_frames_free(&f);
 }
 
+/* The wings-level frame of a climbing, turning nose: left horizontal,
+ * nose x left = up, up above the horizon, and the attitude's roll 0 (to
+ * rounding: a few eps); a vertical nose has none. */
+static void test_wings_level(void) {
+  puts("wings level");
+  fk_rng_seed(20261222);
+  for (int k = 0; k < 1000; k++) {
+    const double a = fk_rng_uniform(-FK_PI, FK_PI), th = fk_rng_uniform(-1.5, 1.5);
+    const fk_vec3 nose = fk_vec3_make(cos(th) * cos(a), cos(th) * sin(a), sin(th));
+    fk_vec3 left, up;
+    CHECK(fk_attitude_wings_level(nose, &left, &up) == 0);
+    CHECK_NEAR(left.z, 0, 4 * DBL_EPSILON);
+    CHECK(up.z > 0);
+    CHECK_NEAR(fk_vec3_dist(fk_vec3_cross(nose, left), up), 0, 8 * DBL_EPSILON);
+    fk_attitude at;
+    CHECK(fk_attitude_from_frame(nose, left, up, &at) == 0);
+    CHECK_NEAR(at.phi, 0, 16 * DBL_EPSILON);
+    CHECK_NEAR(at.theta, -th, 16 * DBL_EPSILON); /* (23.40): a climb is theta < 0 */
+  }
+  fk_vec3 left, up;
+  CHECK(fk_attitude_wings_level(fk_vec3_make(0, 0, -1), &left, &up) == -1);
+  CHECK(fk_vec3_norm(left) == 0 && fk_vec3_norm(up) == 0);
+}
+
 int main(void) {
+  test_wings_level();
   test_aircraft();
   test_random_round_trip();
   test_lock_and_bad_frames();
