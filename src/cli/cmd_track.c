@@ -104,7 +104,7 @@ typedef struct options {
   int order_given; /* --order given: else auto, order 2 for GPS logs */
   int closed;      /* 1 --closed, -1 --open, 0 (default) closed if the ends repeat */
   double origin[3];
-  fk_sample_opts smooth;
+  long half_window; /* --smooth (sample_diff.h); the order is a.order */
   fk_output_options out;
   fk_analysis_options a;
   fk_rider_cli rider;
@@ -148,11 +148,11 @@ static void base_name(const char *path, char *out, size_t len) {
   if (dot && dot != out) *dot = '\0';
 }
 
-static int parse_smooth(const char *v, fk_sample_opts *s) {
+static int parse_smooth(const char *v, long *half_window) {
   size_t k;
-  if (!strcmp(v, "auto")) s->half_window = FK_SAMPLE_WINDOW_AUTO;
-  else if (!strcmp(v, "none")) s->half_window = FK_SAMPLE_WINDOW_NONE;
-  else if (!fk_parse_size("--smooth", v, 1, 1000000, &k)) s->half_window = (long)k;
+  if (!strcmp(v, "auto")) *half_window = FK_SAMPLE_WINDOW_AUTO;
+  else if (!strcmp(v, "none")) *half_window = FK_SAMPLE_WINDOW_NONE;
+  else if (!fk_parse_size("--smooth", v, 1, 1000000, &k)) *half_window = (long)k;
   else return -1;
   return 0;
 }
@@ -167,7 +167,7 @@ static int parse_options(int argc, char **argv, options *o) {
   fk_output_options_init(&o->out, o->base);
   fk_analysis_options_init(&o->a, FK_SAMPLE_ORDER_AUTO);
   fk_rider_cli_init(&o->rider);
-  o->smooth.half_window = FK_SAMPLE_WINDOW_AUTO;
+  o->half_window = FK_SAMPLE_WINDOW_AUTO;
   for (int i = 2; i < argc; i++) {
     const char *a = argv[i], *v;
     if (!strcmp(a, "--order")) o->order_given = 1;
@@ -207,7 +207,7 @@ static int parse_options(int argc, char **argv, options *o) {
       }
       o->closed = want;
     } else if (!strcmp(a, "--smooth")) {
-      if (!(v = fk_option_value(argc, argv, &i)) || parse_smooth(v, &o->smooth)) {
+      if (!(v = fk_option_value(argc, argv, &i)) || parse_smooth(v, &o->half_window)) {
         if (v) message_error("--smooth '%s' is not auto, none or a number of samples", v);
         return -1;
       }
@@ -216,7 +216,6 @@ static int parse_options(int argc, char **argv, options *o) {
       return -1;
     }
   }
-  o->smooth.order = o->a.order;
   /* what needs --speed whatever the table; the rest once it is read */
   return fk_rider_options_check(&o->rider, 1);
 }
@@ -654,7 +653,8 @@ int fk_cmd_track(int argc, char **argv) {
   size_t nc = 0;
   fk_geo_enu *enu = NULL;
   double origin[3] = {0, 0, 0};
-  size_t min_points = fk_sample_min_points(&o.smooth);
+  size_t min_points = fk_sample_min_points(&(fk_sample_opts){.order = o.a.order,
+                                                              .half_window = o.half_window});
   if (fk_track_input_read(o.path, o.gpx, o.format, min_points, &in)) goto done;
   if (!(cs = calloc(in.n, sizeof *cs))) {
     message_error("out of memory");
@@ -691,10 +691,10 @@ int fk_cmd_track(int argc, char **argv) {
     track_curve *c = &cs[k];
     memcpy(c->origin, origin, sizeof origin);
     c->quantum = fk_track_quantum(c->tab.p, c->tab.n);
-    c->smooth = o.smooth;
     /* GPS logs: roads and speed profiles are twice differentiable at their
      * joins only, where the higher orders' bias bounds do not hold */
-    if (!o.order_given && enu) c->smooth.order = 2;
+    c->smooth = (fk_sample_opts){.order = !o.order_given && enu ? 2 : o.a.order,
+                                 .half_window = o.half_window};
     if (c->tab.n && rounding_bound(enu, &c->tab, c->quantum, &c->smooth.half_quantum)) {
       message_error("%s:%ld: %s", o.path, c->tab.line[0], fk_geo_error());
       goto done;
