@@ -2,7 +2,6 @@
  * ground_report.h. */
 #include "ground_report.h"
 
-#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -24,88 +23,12 @@
 #define DEC_GRADE 2
 #define DEC_RADIUS 1
 
-/* A sample has its own tangent where frenet.h gave it one (|T| = 1 to
- * rounding) and not where it set T = 0 (the speed zero within its bar);
- * 0.5 is rider.c's test for the same thing. */
-static int has_tangent(const fk_frames *f, size_t i) {
-  return fk_vec3_norm(f->T[i]) > 0.5;
-}
-
-/* The grade in percent at unit tangent T, and its bar for a tangent
- * error d (ground_report.h): the true elevation lies within theta =
- * 2 asin(d / 2) of e = atan2(T_z, |T_h|). The rounding of the grade
- * itself, a few eps of (1 + G^2) (atan2, tan), is added. */
-static double grade_percent(fk_vec3 T, double d, double *err) {
-  const double h = hypot(T.x, T.y), e = atan2(T.z, h);
-  const double G = T.z / h;
-  const double theta = d >= 0 && d <= 2 ? 2 * asin(d / 2) : INFINITY;
-  if (!(h > 0) || !(fabs(e) + theta < FK_PI / 2)) {
-    *err = INFINITY;
-    return h > 0 ? 100 * G : copysign(INFINITY, T.z);
-  }
-  const double up = tan(e + theta) - G, down = G - tan(e - theta);
-  *err = 100 * (fmax(up, down) + 8 * DBL_EPSILON * (1 + G * G));
-  return 100 * G;
-}
-
-/* The speed's bar at sample i (ground_report.h); NaN where it has none
- * (energy mode with friction or drag). */
-static double speed_bar(const struct fk_rider_cli *r, size_t i, double z_release) {
-  const fk_frames *f = r->frames;
-  const double v = r->speed[i];
-  if (r->opts.timed) return v * f->tangent_error[i] / 2; /* +inf if unverified */
-  if (r->opts.friction != 0 || r->opts.drag != 0) return NAN;
-  const double v0 = r->opts.v0, g = r->opts.gravity;
-  return v > 0 ? 4 * DBL_EPSILON * (v0 * v0 + 2 * g * fabs(f->point[i].z - z_release)) / v
-               : INFINITY;
-}
-
 int fk_ground_report_compute(const struct fk_rider_cli *r, fk_ground_report *g) {
-  const fk_frames *f = r->frames;
-  const size_t n = f->n;
   *g = (fk_ground_report){.r = r};
-  g->reached = r->sum.stall_sample < n ? r->sum.stall_sample : n;
-  g->speed_has_bar = r->opts.timed || (r->opts.friction == 0 && r->opts.drag == 0);
-  double *x = malloc(2 * n * sizeof *x);
-  unsigned char *skip = malloc(n);
-  if (!x || !skip) {
-    free(x);
-    free(skip);
+  if (fk_ground_compute(r->frames, r->speed, &r->opts, r->sum.stall_sample, &g->g) != FK_OK) {
     message_error("out of memory for the ground report");
     return -1;
   }
-  double *e = x + n;
-  /* rider.h: the train is released at sample max(lift_end, 1) - 1 */
-  const size_t rel = (r->opts.lift_end > 1 ? r->opts.lift_end : 1) - 1;
-  const double z_release = f->point[rel].z;
-  double sum = 0, sum_err = 0;
-  for (size_t i = 0; i < n; i++) {
-    e[i] = NAN; /* not read where skipped; defined all the same */
-    skip[i] = !(i < g->reached && has_tangent(f, i));
-    if (skip[i]) continue;
-    g->moving++;
-    e[i] = speed_bar(r, i, z_release);
-    sum += r->speed[i];
-    sum_err += e[i];
-  }
-  g->speed_max = fk_extreme_max(r->speed, e, n, skip);
-  g->speed_mean = g->moving && g->speed_has_bar ? sum / (double)g->moving : NAN;
-  g->speed_mean_error = g->moving && g->speed_has_bar ? sum_err / (double)g->moving : NAN;
-  for (size_t i = 0; i < n; i++) x[i] = e[i] = NAN;
-  for (size_t i = 0; i < n; i++)
-    if (!skip[i]) x[i] = grade_percent(f->T[i], f->tangent_error[i], &e[i]);
-  g->grade_max = fk_extreme_max(x, e, n, skip);
-  g->grade_min = fk_extreme_min(x, e, n, skip);
-  for (size_t i = 0; i < n; i++) {
-    /* a curvature within its bar of 0 says nothing of the radius */
-    skip[i] = skip[i] || f->degenerate[i] || !(f->curvature[i] > f->curvature_error[i]);
-    g->resolved += !skip[i];
-  }
-  g->curvature_max = fk_extreme_max(f->curvature, f->curvature_error, n, skip);
-  for (size_t i = 0; i < g->reached; i++)
-    g->stops += !has_tangent(f, i) && (i == 0 || has_tangent(f, i - 1));
-  free(x);
-  free(skip);
   return 0;
 }
 
@@ -212,10 +135,10 @@ typedef struct stop {
 static int next_stop(const fk_ground_report *g, size_t *from, stop *s) {
   const fk_frames *f = g->r->frames;
   size_t i = *from;
-  while (i < g->reached && has_tangent(f, i)) i++;
-  if (i >= g->reached) return 0;
+  while (i < g->g.reached && fk_ground_has_tangent(f, i)) i++;
+  if (i >= g->g.reached) return 0;
   size_t b = i;
-  while (b + 1 < g->reached && !has_tangent(f, b + 1)) b++;
+  while (b + 1 < g->g.reached && !fk_ground_has_tangent(f, b + 1)) b++;
   s->a = i;
   s->b = b;
   /* began in (t_{a-1}, t_a], lasted between t_b - t_a and t_{b+1} - t_{a-1} */
@@ -254,7 +177,7 @@ static void json_stops(FILE *o, const fk_ground_report *g) {
     fputs(", \"lon\": ", o); json_num(o, lon);
     fputc('}', o);
   }
-  fputs(g->stops ? "\n    ]" : "]", o);
+  fputs(g->g.stops ? "\n    ]" : "]", o);
 }
 
 /* ---- the section ------------------------------------------------------- */
@@ -262,18 +185,18 @@ static void json_stops(FILE *o, const fk_ground_report *g) {
 void fk_ground_report_json(FILE *o, const void *ctx) {
   const fk_ground_report *g = ctx;
   const struct fk_rider_cli *r = g->r;
-  const fk_extreme k = g->curvature_max;
+  const fk_extreme k = g->g.curvature_max;
   const int have = isfinite(k.value);
   const double R = have ? 1 / k.value : NAN;
   fputs("\"ground\": {\n    \"speed\": {", o);
-  json_extreme(o, "max", g->speed_max, r);
-  fputs(", \"mean\": {\"value\": ", o); json_num(o, g->speed_mean);
-  fputs(", \"error\": ", o); json_num(o, g->speed_mean_error);
+  json_extreme(o, "max", g->g.speed_max, r);
+  fputs(", \"mean\": {\"value\": ", o); json_num(o, g->g.speed_mean);
+  fputs(", \"error\": ", o); json_num(o, g->g.speed_mean_error);
   fprintf(o, "}, \"moving_samples\": %zu, \"has_bar\": %s},\n    \"grade_percent\": {",
-          g->moving, g->speed_has_bar ? "true" : "false");
-  json_extreme(o, "max", g->grade_max, r);
+          g->g.moving, g->g.speed_has_bar ? "true" : "false");
+  json_extreme(o, "max", g->g.grade_max, r);
   fputs(", ", o);
-  json_extreme(o, "min", g->grade_min, r);
+  json_extreme(o, "min", g->g.grade_min, r);
   fputs("},\n    \"tightest_radius\": {\"radius\": ", o);
   json_num(o, R);
   fputs(", \"error\": ", o);
@@ -287,7 +210,7 @@ void fk_ground_report_json(FILE *o, const void *ctx) {
   fputs(", \"smallest_possible\": ", o);
   json_num(o, have ? 1 / k.bound : NAN); /* bound finite: resolved samples only */
   fprintf(o, ", \"could_be_tighter\": %zu, \"resolved_samples\": %zu, ", k.could_exceed,
-          g->resolved);
+          g->g.resolved);
   json_where(o, r, k.sample);
   fputs("},\n    ", o);
   json_largest(o, "lateral_g", largest_of(r->sum.lateral_max, r->sum.lateral_min), r);
@@ -316,7 +239,7 @@ static void print_largest(FILE *o, const char *what, largest l, const char *pos,
   fputc('\n', o);
   if (l.decided || !(l.bound - (fabs(l.x.value) + l.x.error) >= res_of(DEC_G))) return;
   const size_t j = l.farthest;
-  const int at_stop = j < f->n && !has_tangent(f, j);
+  const int at_stop = j < f->n && !fk_ground_has_tangent(f, j);
   fputs("                  undecided: ", o);
   if (at_stop) fputs("at a stop the heading is unknown (borrowed), and ", o);
   if (isfinite(l.bound)) fprintf(o, "a bar reaches %.3f g", l.bound);
@@ -351,30 +274,30 @@ void fk_ground_report_summary(FILE *o, const void *ctx) {
   const struct fk_rider_cli *r = g->r;
   const fk_frames *f = r->frames;
   fputs("  speed           ", o);
-  if (!g->moving) {
+  if (!g->g.moving) {
     fputs("no moving sample (the speed is zero within its bar everywhere)\n", o);
-  } else if (!g->speed_has_bar) {
+  } else if (!g->g.speed_has_bar) {
     fputs("not reported: friction and drag integrate with an error that has no bar\n", o);
-  } else if (!isfinite(g->speed_max.value)) {
+  } else if (!isfinite(g->g.speed_max.value)) {
     fputs("(no verified sample)\n", o);
   } else {
-    const fk_extreme x = g->speed_max;
+    const fk_extreme x = g->g.speed_max;
     fputs("max ", o);
     print_bar(o, x.value, x.error, DEC_SPEED, 0);
     fprintf(o, " m/s (s = %.1f m", f->arclength[x.sample]);
     if (x.bound - (x.value + x.error) >= res_of(DEC_SPEED))
       fprintf(o, isfinite(x.bound) ? "; bars reach %.3f" : "; a bar is not finite", x.bound);
     fputs("), mean ", o);
-    print_bar(o, g->speed_mean, g->speed_mean_error, DEC_SPEED, 0);
-    fprintf(o, " m/s over %zu moving samples\n", g->moving);
+    print_bar(o, g->g.speed_mean, g->g.speed_mean_error, DEC_SPEED, 0);
+    fprintf(o, " m/s over %zu moving samples\n", g->g.moving);
   }
-  if (g->moving) {
+  if (g->g.moving) {
     fputs("  grade          ", o);
-    print_grade(o, " steepest climb", g->grade_max, 1, r);
-    print_grade(o, "; steepest descent", g->grade_min, -1, r);
+    print_grade(o, " steepest climb", g->g.grade_max, 1, r);
+    print_grade(o, "; steepest descent", g->g.grade_min, -1, r);
     fputc('\n', o);
   }
-  const fk_extreme k = g->curvature_max;
+  const fk_extreme k = g->g.curvature_max;
   fputs("  tightest turn   ", o);
   if (!isfinite(k.value)) {
     fputs("none: no moving sample's curvature is resolved by its bar (straight, or noise)\n", o);
@@ -387,23 +310,23 @@ void fk_ground_report_summary(FILE *o, const void *ctx) {
     fputc('\n', o);
     if (k.could_exceed && (R - dR) - 1 / k.bound >= res_of(DEC_RADIUS))
       fprintf(o, "                  %zu of %zu resolved samples could be tighter within their "
-                 "bars, down to R = %.1f m\n", k.could_exceed, g->resolved, 1 / k.bound);
+                 "bars, down to R = %.1f m\n", k.could_exceed, g->g.resolved, 1 / k.bound);
   }
   print_largest(o, "lateral g", largest_of(r->sum.lateral_max, r->sum.lateral_min),
                 "turning left", "turning right", r);
   print_largest(o, "longitudinal g",
                 largest_of(r->sum.longitudinal_max, r->sum.longitudinal_min),
                 "accelerating or climbing", "braking or descending", r);
-  if (!g->stops) {
+  if (!g->g.stops) {
     fputs("  stops           none (nowhere is the speed zero within its bar)\n", o);
     return;
   }
-  fprintf(o, "  stops           %zu (the speed zero within its bar):\n", g->stops);
+  fprintf(o, "  stops           %zu (the speed zero within its bar):\n", g->g.stops);
   size_t from = 0;
   stop s;
   for (int line = 0; next_stop(g, &from, &s); line++) {
     if (line == MAX_STOP_LINES) {
-      fprintf(o, "                  ... %zu more in the JSON report\n", g->stops - MAX_STOP_LINES);
+      fprintf(o, "                  ... %zu more in the JSON report\n", g->g.stops - MAX_STOP_LINES);
       break;
     }
     double lat, lon;
