@@ -26,7 +26,8 @@
 #include "frenetkit/fornberg.h"
 #include "frenetkit/frames.h"
 #include "frenetkit/vtk/frames_vtp.h"
-#include "frenetkit/vtk/poly.h"
+#include "frenetkit/vtk/poly_write.h"
+#include "vtk_peer.h"
 
 #define N 1000000
 #define SIDES 12

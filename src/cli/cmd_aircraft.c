@@ -18,6 +18,7 @@
 #include "frenetkit/rider.h"
 #include "frenetkit/sample_diff.h"
 #include "frenetkit/vec3.h"
+#include "frenetkit/vtk/poly_read.h"
 #include "rider_arrays.h"
 
 static const char help_head[] =

@@ -3,7 +3,7 @@
 #ifndef FK_CLI_OUTPUT_OPTIONS_H
 #define FK_CLI_OUTPUT_OPTIONS_H
 
-#include "frenetkit/vtk/poly.h"
+#include "frenetkit/vtk/poly_write.h"
 
 typedef struct fk_output_options {
   const char *dir, *name;

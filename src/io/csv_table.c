@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "frenetkit/vtk/poly_read.h"
 #include "g17.h"
 #include "message.h"
 

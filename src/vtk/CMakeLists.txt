@@ -21,10 +21,11 @@ list(REMOVE_DUPLICATES _fk_vtk_hints)
 # Newest ParaView first (paraview-5.11 before paraview-5.10).
 list(SORT _fk_vtk_hints COMPARE NATURAL ORDER DESCENDING)
 
-# Modules: CommonCore/CommonDataModel (arrays, vtkPolyData), IOXML
-# (vtkXMLPolyDataWriter), IOCore (vtkZLib/LZ4/LZMADataCompressor), and
-# FiltersCore (vtkTubeFilter, for the benchmark peer only).
-set(_fk_vtk_components CommonCore CommonDataModel IOCore IOXML FiltersCore)
+# Modules: CommonCore/CommonDataModel (arrays, vtkPolyData), CommonMisc
+# (vtkErrorCode, the writer's failures), IOXML (vtkXMLPolyDataWriter), IOCore
+# (vtkZLib/LZ4/LZMADataCompressor). The benchmark's peer
+# (bench/vtk_peer.cxx) adds FiltersCore for itself.
+set(_fk_vtk_components CommonCore CommonDataModel CommonMisc IOCore IOXML)
 find_package(VTK 9 CONFIG COMPONENTS ${_fk_vtk_components} HINTS ${_fk_vtk_hints})
 if(NOT VTK_FOUND)
   message(FATAL_ERROR
@@ -35,9 +36,13 @@ if(NOT VTK_FOUND)
 endif()
 message(STATUS "frenetkit: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
+# The adapter, one job per file: poly.cxx builds a poly (poly.h),
+# poly_write.cxx writes it (poly_write.h), poly_read.cxx hands it back
+# (poly_read.h); poly_internal.h and vtk_messages.h are what they share.
 # frames_vtp.c, rotation_vtp.c: frames, rotation curves and surfaces ->
-# .vtp, plain C on top of the adapter.
-add_library(frenetkit_vtk poly.cxx frames_vtp.c rotation_vtp.c)
+# .vtp, plain C on top of the adapter, both through vtp_util.c.
+add_library(frenetkit_vtk poly.cxx poly_write.cxx poly_read.cxx vtp_util.c frames_vtp.c
+            rotation_vtp.c)
 add_library(frenetkit::frenetkit_vtk ALIAS frenetkit_vtk)
 set_target_properties(frenetkit_vtk PROPERTIES
   CXX_STANDARD 17
@@ -54,12 +59,12 @@ endif()
 target_compile_options(frenetkit_vtk PRIVATE ${_fk_cxx_warnings})
 target_link_libraries(frenetkit_vtk PUBLIC frenetkit)
 target_link_libraries(frenetkit_vtk PRIVATE
-  VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML VTK::FiltersCore)
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonMisc VTK::IOCore VTK::IOXML)
 # VTK's object factories (vtkObjectFactory overrides) are registered by
 # vtk_module_autoinit; none of our classes needs an override, but keep VTK's
 # documented pattern so that a module that does need one works.
 vtk_module_autoinit(TARGETS frenetkit_vtk MODULES
-  VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML VTK::FiltersCore)
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonMisc VTK::IOCore VTK::IOXML)
 
 # The rotation curve's files as the commands write them (rotation_files.h):
 # the command line's, not installed.

@@ -2,43 +2,11 @@
 
 #include <float.h>
 #include <stddef.h>
-#include <stdio.h>
 #include <string.h>
 
 #include "frenetkit/tube.h"
 #include "frenetkit/vec3.h"
 #include "vtp_util.h"
-
-fk_vtk_status fk_vtp_fail(fk_vtk_poly *p, char *err, size_t errlen, const char *where,
-                          const char *what) {
-  fk_vtk_status s = p ? fk_vtk_poly_status(p) : FK_VTK_ENOMEM;
-  if (s == FK_VTK_OK) s = FK_VTK_EINVAL;
-  snprintf(err, errlen, "%s: %s%s%s", where, what, p ? ": " : "",
-           p ? fk_vtk_poly_error(p) : "");
-  fk_vtk_poly_free(p);
-  return s;
-}
-
-fk_vtk_status fk_vtp_write(fk_vtk_poly *p, const char *path, fk_vtk_compression c,
-                           char *err, size_t errlen) {
-  if (fk_vtk_poly_write(p, path, c, 0) != FK_VTK_OK)
-    return fk_vtp_fail(p, err, errlen, path, "cannot write");
-  fk_vtk_poly_free(p);
-  return FK_VTK_OK;
-}
-
-void fk_vtp_polylines(size_t first, size_t m, const unsigned char *cut, int64_t *offsets,
-                      int64_t *conn, size_t *ncells, size_t *nconn) {
-  for (size_t k = 0; k < m; k++) {
-    if (k == 0 || (cut && cut[k])) {
-      if (offsets) offsets[*ncells] = (int64_t)*nconn;
-      ++*ncells;
-    }
-    if (conn) conn[*nconn] = (int64_t)(first + k);
-    ++*nconn;
-  }
-  if (offsets) offsets[*ncells] = (int64_t)*nconn;
-}
 
 /* The curve file's point arrays: name, components, and where fk_frames
  * keeps them. */
@@ -89,22 +57,6 @@ fk_vtk_status fk_frames_curve_poly(size_t n, fk_vtk_poly **poly, fk_frames *view
     return fk_vtp_fail(p, err, errlen, where, "cannot set the normals");
   *poly = p;
   return FK_VTK_OK;
-}
-
-fk_vtk_status fk_frames_write_curve(const fk_frames *f, const char *path,
-                                    fk_vtk_compression c, char *err,
-                                    size_t errlen) {
-  fk_vtk_poly *p;
-  fk_frames view;
-  fk_vtk_status s = fk_frames_curve_poly(f->n, &p, &view, err, errlen);
-  if (s != FK_VTK_OK) return s;
-  memcpy(view.point, f->point, f->n * sizeof *f->point);
-  memcpy(view.degenerate, f->degenerate, f->n);
-  memcpy(view.unverified, f->unverified, f->n);
-  for (size_t k = 0; k < NSLOTS; k++)
-    memcpy(*slot_of(&view, &curve_arrays[k]), *slot_of((fk_frames *)f, &curve_arrays[k]),
-           f->n * (size_t)curve_arrays[k].ncomp * sizeof(double));
-  return fk_vtp_write(p, path, c, err, errlen);
 }
 
 fk_vtk_status fk_frames_write_tube(const fk_frames *f, double radius,

@@ -6,7 +6,7 @@
 #include <stddef.h>
 
 #include "frenetkit/types.h"
-#include "frenetkit/vtk/poly.h"
+#include "frenetkit/vtk/poly_write.h"
 #include "outset.h"
 
 /* Stage DIR/BASE_columns.vtp, _ball.vtp, _sphere.vtp, _lift.vtp and

@@ -46,6 +46,23 @@ static const char *build_failure(const regular *r) {
   return r->m ? "cannot allocate" : "no sample has a rotation";
 }
 
+/* Polyline cells through points first .. first + m - 1 in order, a new cell
+ * starting at every k with cut[k] set (cut[0] is ignored; cut may be NULL),
+ * appended to the cells already counted in *ncells / *nconn: call once with
+ * offsets == NULL to count, then again to fill. */
+static void polylines(size_t first, size_t m, const unsigned char *cut, int64_t *offsets,
+                      int64_t *conn, size_t *ncells, size_t *nconn) {
+  for (size_t k = 0; k < m; k++) {
+    if (k == 0 || (cut && cut[k])) {
+      if (offsets) offsets[*ncells] = (int64_t)*nconn;
+      ++*ncells;
+    }
+    if (conn) conn[*nconn] = (int64_t)(first + k);
+    ++*nconn;
+  }
+  if (offsets) offsets[*ncells] = (int64_t)*nconn;
+}
+
 /* A poly with m points, the point array t, and polylines over `blocks`
  * copies of the m points (block b holds points b m .. b m + m - 1). */
 static fk_vtk_poly *lines_poly(size_t m, int blocks, const unsigned char *cut,
@@ -54,14 +71,14 @@ static fk_vtk_poly *lines_poly(size_t m, int blocks, const unsigned char *cut,
   if (!p) return NULL;
   const size_t np = m * (size_t)blocks;
   size_t ncells = 0, nconn = 0;
-  for (int b = 0; b < blocks; b++) fk_vtp_polylines(0, m, cut, NULL, NULL, &ncells, &nconn);
+  for (int b = 0; b < blocks; b++) polylines(0, m, cut, NULL, NULL, &ncells, &nconn);
   int64_t *off, *conn;
   if (!(*xyz = fk_vtk_poly_points(p, np)) || !(*t = fk_vtk_poly_array_f64(p, "t", 1)) ||
       fk_vtk_poly_cells(p, FK_VTK_LINES, ncells, nconn, &off, &conn) != FK_VTK_OK)
     return p; /* the caller sees *xyz or *t NULL, or a cells error */
   ncells = nconn = 0;
   for (int b = 0; b < blocks; b++)
-    fk_vtp_polylines((size_t)b * m, m, cut, off, conn, &ncells, &nconn);
+    polylines((size_t)b * m, m, cut, off, conn, &ncells, &nconn);
   return p;
 }
 

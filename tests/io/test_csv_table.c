@@ -15,7 +15,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-#include "frenetkit/vtk/poly.h"
+#include "frenetkit/vtk/poly_read.h"
 #include "check.h"
 #include "csv_table.h"
 #include "g17.h"

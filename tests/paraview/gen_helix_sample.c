@@ -22,7 +22,7 @@
  * rotation vector is its logarithm (axis times angle, |angle| <= pi). The
  * closed-form errors are exactly 0 and no sample is degenerate.
  */
-#include "frenetkit/vtk/poly.h"
+#include "frenetkit/vtk/poly_write.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -2,6 +2,8 @@
 #   vtk.writer         the C program test_vtk_writer writes sample files into
 #                      ${CMAKE_CURRENT_BINARY_DIR}/out and checks the error
 #                      paths of the API (exit status = number of failures);
+#                      it also runs the benchmark's VTK-alone peer
+#                      (bench/vtk_peer.h), whose files are read back too;
 #   vtk.writer_readback  /usr/bin/python3 + vtkmodules reads them back and
 #                      compares names, sizes, types and values exactly.
 # vtk.writer_clean empties the output folder first (a ctest fixture), so a
@@ -12,7 +14,7 @@ set(_fk_vtk_out ${CMAKE_CURRENT_BINARY_DIR}/out)
 add_executable(test_vtk_writer test_vtk_writer.c ${PROJECT_SOURCE_DIR}/tests/common/check.c)
 target_include_directories(test_vtk_writer PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_compile_options(test_vtk_writer PRIVATE ${FK_WARNINGS})
-target_link_libraries(test_vtk_writer PRIVATE frenetkit::frenetkit_vtk)
+target_link_libraries(test_vtk_writer PRIVATE frenetkit::frenetkit_vtk frenetkit_vtk_peer)
 
 add_test(NAME vtk.writer_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${_fk_vtk_out})
 set_tests_properties(vtk.writer_clean PROPERTIES FIXTURES_SETUP fk_vtk_clean)

@@ -14,7 +14,9 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include "frenetkit/vtk/poly.h"
+#include "frenetkit/vtk/poly_write.h"
 #include "check.h"
+#include "vtk_peer.h"
 
 #include <dirent.h>
 #include <errno.h>

@@ -2,8 +2,6 @@
  *
  *   fk_vtk_status fk_frames_curve_poly(size_t n, fk_vtk_poly **poly, fk_frames *view,
  *                                      char *err, size_t errlen);
- *   fk_vtk_status fk_frames_write_curve(const fk_frames *f, const char *path,
- *                                       fk_vtk_compression c, char *err, size_t errlen);
  *   fk_vtk_status fk_frames_write_tube(const fk_frames *f, double radius, int sides,
  *                                      const char *path, fk_vtk_compression c,
  *                                      char *err, size_t errlen);
@@ -19,7 +17,7 @@
  * single precision with outward Normals and the scalar arrays t, curvature,
  * torsion, curvature_error, torsion_error, speed, arclength (Float32), the
  * active Scalars being curvature. Both are written atomically by the
- * adapter (vtk_writer.h). On failure err gets a one-line message naming
+ * adapter (poly_write.h). On failure err gets a one-line message naming
  * the file (or the polydata being built).
  */
 #ifndef FRENETKIT_FRAMES_VTP_H
@@ -28,7 +26,7 @@
 #include <stddef.h>
 
 #include "frenetkit/frames.h"
-#include "frenetkit/vtk/poly.h"
+#include "frenetkit/vtk/poly_write.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -41,12 +39,6 @@ extern "C" {
  * belongs to *poly: free the poly (fk_vtk_poly_free), never the view. */
 fk_vtk_status fk_frames_curve_poly(size_t n, fk_vtk_poly **poly, fk_frames *view,
                                    char *err, size_t errlen);
-
-/* Frames computed elsewhere (fk_frames_compute), copied into the curve's
- * polydata and written to path. */
-fk_vtk_status fk_frames_write_curve(const fk_frames *f, const char *path,
-                                    fk_vtk_compression c, char *err,
-                                    size_t errlen);
 
 /* The tube swept by f's frames, written to path. */
 fk_vtk_status fk_frames_write_tube(const fk_frames *f, double radius,

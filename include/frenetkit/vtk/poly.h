@@ -1,8 +1,13 @@
-/* frenetkit/vtk/poly.h -- write VTK XML PolyData (.vtp) files from C.
+/* frenetkit/vtk/poly.h -- build VTK PolyData (points, point arrays, cells)
+ * from C, to write as .vtp files.
  *
  * This is the only part of frenetkit that touches VTK. The interface is C;
  * the implementation (src/vtk/poly.cxx) is C++ and links VTK privately,
- * so a program using this header needs no VTK headers of its own.
+ * so a program using this header needs no VTK headers of its own. The
+ * adapter has three headers, one job each: this one builds a poly and
+ * reports the outcome of every call on it; frenetkit/vtk/poly_write.h writes
+ * it (fk_vtk_poly_write, the compressions); frenetkit/vtk/poly_read.h hands
+ * its points and arrays back (for writers of other formats).
  *
  * Index of signatures
  * -------------------
@@ -20,23 +25,9 @@
  *   int            fk_vtk_poly_set_normals(fk_vtk_poly *p, const char *name);
  *   int            fk_vtk_poly_set_scalars(fk_vtk_poly *p, const char *name);
  *   size_t         fk_vtk_poly_npoints(const fk_vtk_poly *p);
- *   int            fk_vtk_poly_points_info(const fk_vtk_poly *p,
- *                                    fk_vtk_type *type, const void **data);
- *   size_t         fk_vtk_poly_array_count(const fk_vtk_poly *p);
- *   int            fk_vtk_poly_array_info(const fk_vtk_poly *p, size_t k,
- *                                    const char **name, int *ncomp,
- *                                    fk_vtk_type *type, const void **data);
- *   fk_vtk_status  fk_vtk_poly_write(const fk_vtk_poly *p, const char *path,
- *                                    fk_vtk_compression c, int level);
  *   fk_vtk_status  fk_vtk_poly_status(const fk_vtk_poly *p);
  *   const char    *fk_vtk_poly_error(const fk_vtk_poly *p);
  *   const char    *fk_vtk_status_str(fk_vtk_status s);
- *   fk_vtk_status  fk_vtk_compression_parse(const char *s, fk_vtk_compression *out);
- *   const char    *fk_vtk_compression_name(fk_vtk_compression c);
- *   int            fk_vtk_peer_tube_and_write(const double *xyz, size_t n,
- *                                    double radius, int sides,
- *                                    const char *tube_path, const char *line_path,
- *                                    char *err, size_t errlen);
  *
  * The model: allocate, then fill in place
  * ---------------------------------------
@@ -46,6 +37,7 @@
  * writing (a 10^6-point polyline with a dozen arrays, or a 12x10^6-point
  * tube, costs its own size and no more):
  *
+ *     #include "frenetkit/vtk/poly_write.h"   // this header and the writer
  *     fk_vtk_poly *p = fk_vtk_poly_create();
  *     double *xyz = fk_vtk_poly_points(p, n);           // 3n doubles
  *     double *T   = fk_vtk_poly_array_f64(p, "T", 3);   // 3n doubles
@@ -90,8 +82,8 @@
  * Threads. Distinct polys may be used from distinct threads; one poly must
  * not be used by two threads at once.
  */
-#ifndef FRENETKIT_VTK_WRITER_H
-#define FRENETKIT_VTK_WRITER_H
+#ifndef FRENETKIT_VTK_POLY_H
+#define FRENETKIT_VTK_POLY_H
 
 #include <stddef.h>
 #include <stdint.h>
@@ -121,14 +113,6 @@ typedef enum fk_vtk_cell_kind {
     FK_VTK_POLYS         /* polygons (triangles, quads, ...)         */
 } fk_vtk_cell_kind;
 
-/* Compression of the appended binary data (VTK's block compressors). */
-typedef enum fk_vtk_compression {
-    FK_VTK_NONE = 0,     /* raw bytes                                */
-    FK_VTK_ZLIB,         /* vtkZLibDataCompressor (VTK's default)    */
-    FK_VTK_LZ4,          /* vtkLZ4DataCompressor: fastest            */
-    FK_VTK_LZMA          /* vtkLZMADataCompressor: smallest, slowest */
-} fk_vtk_compression;
-
 typedef struct fk_vtk_poly fk_vtk_poly;
 
 /* A new, empty poly (no points, no arrays, no cells). NULL if out of memory. */
@@ -149,32 +133,6 @@ float *fk_vtk_poly_points_f32(fk_vtk_poly *p, size_t n);
 
 /* Number of points allocated so far (0 if none or p is NULL). */
 size_t fk_vtk_poly_npoints(const fk_vtk_poly *p);
-
-/* The element type of the points or of a point array, as allocated. */
-typedef enum fk_vtk_type {
-    FK_VTK_F64 = 0,      /* double:        fk_vtk_poly_points, _array_f64   */
-    FK_VTK_F32,          /* float:         fk_vtk_poly_points_f32, _array_f32 */
-    FK_VTK_U8,           /* unsigned char: fk_vtk_poly_array_u8             */
-    FK_VTK_I32           /* int32_t:       fk_vtk_poly_array_i32            */
-} fk_vtk_type;
-
-/* Reading a poly back (for writers of other formats, such as a CSV table).
- * fk_vtk_poly_points_info: the points' type (FK_VTK_F64 or FK_VTK_F32) and
- * their 3 * npoints values (x0 y0 z0 x1 ...). fk_vtk_poly_array_info: point
- * array k, 0 <= k < fk_vtk_poly_array_count(p), in creation order (the
- * order they are written in): its name, components per point, type, and
- * its ncomp * npoints values, interleaved as documented above. Any output
- * pointer may be NULL. The data and name pointers are the poly's own, valid
- * as long as the pointer the allocating call returned (until the poly is
- * freed or that slot is allocated again; adding other arrays does not move
- * them). Both return FK_VTK_OK, or FK_VTK_EINVAL (p NULL, no points yet, k
- * out of range), leaving the outputs unchanged. fk_vtk_poly_array_count is
- * 0 for NULL or a poly without arrays. O(1) each. */
-int fk_vtk_poly_points_info(const fk_vtk_poly *p, fk_vtk_type *type,
-                            const void **data);
-size_t fk_vtk_poly_array_count(const fk_vtk_poly *p);
-int fk_vtk_poly_array_info(const fk_vtk_poly *p, size_t k, const char **name,
-                           int *ncomp, fk_vtk_type *type, const void **data);
 
 /* Allocate a point-data array called `name` with ncomp >= 1 components per
  * point, one tuple per point: ncomp * npoints values to fill, written as
@@ -216,35 +174,6 @@ int fk_vtk_poly_cells(fk_vtk_poly *p, fk_vtk_cell_kind kind, size_t ncells,
 int fk_vtk_poly_set_normals(fk_vtk_poly *p, const char *name);
 int fk_vtk_poly_set_scalars(fk_vtk_poly *p, const char *name);
 
-/* Write the poly as a VTK XML PolyData file (.vtp) with vtkXMLPolyDataWriter:
- * binary, appended, raw (not base64), UInt64 block headers, Int64 ids,
- * little-endian on x86, compressed with c. level is the compression level
- * 1 (fastest) .. 9 (smallest); level <= 0 keeps VTK's default (5); level > 9
- * is FK_VTK_EINVAL; it is ignored for FK_VTK_NONE.
- *
- * Atomic replacement: the data are first written to a temporary file in the
- * same folder, named path + ".tmp.<pid>.<k>" (created exclusively, so two
- * writers never share it, and with the usual umask-derived permissions), and
- * renamed over path (POSIX rename: atomic on one filesystem) only after VTK
- * reports complete success. On any failure the temporary file is removed and
- * an existing file at path is left untouched. The data are not fsync()ed: the
- * guarantee is "readers never see a partial file", not durability across a
- * power loss.
- *
- * Checks before writing (FK_VTK_EINVAL, nothing created): p and path are not
- * NULL, path is not empty, every cell array obeys the rules of
- * fk_vtk_poly_cells (the message names the kind and the first bad index).
- * A poly without points (so without arrays or cells) is written as an
- * empty polydata, NumberOfPoints 0.
- * Errors: FK_VTK_EIO if the temporary cannot be created (missing folder,
- * permissions), written (disk full) or renamed (e.g. path is a directory);
- * FK_VTK_ENOMEM; FK_VTK_EVTK for other VTK failures. The message names path,
- * the temporary name when it matters, and the system's or VTK's reason.
- * `level` and `c` are validated first (FK_VTK_EINVAL for unknown values).
- * The poly is logically const: only its status and message are updated. */
-fk_vtk_status fk_vtk_poly_write(const fk_vtk_poly *p, const char *path,
-                                fk_vtk_compression c, int level);
-
 /* Status and message of the last call on p ("" / FK_VTK_OK after a
  * success). The string belongs to p and is valid until the next call on p.
  * For p == NULL: FK_VTK_EINVAL and a fixed message. Never NULL. */
@@ -255,34 +184,8 @@ const char *fk_vtk_poly_error(const fk_vtk_poly *p);
  * values give "unknown fk_vtk_status". Never NULL. */
 const char *fk_vtk_status_str(fk_vtk_status s);
 
-/* Parse "none", "zlib", "lz4" or "lzma" (exactly, lower case) into *out.
- * FK_VTK_OK; FK_VTK_EINVAL if s or out is NULL; FK_VTK_EPARSE for any other
- * string (then *out is unchanged). */
-fk_vtk_status fk_vtk_compression_parse(const char *s, fk_vtk_compression *out);
-
-/* The name accepted by fk_vtk_compression_parse ("none", ...), or "unknown".
- * Static, never NULL. */
-const char *fk_vtk_compression_name(fk_vtk_compression c);
-
-/* "VTK alone": the peer that the benchmark compares frenetkit to. Builds the
- * polyline xyz (n >= 2 points, 3n doubles, copied once into a vtkPoints, one
- * polyline cell through them in order) in VTK, runs vtkTubeFilter with
- * radius > 0 and sides >= 3 and VTK's own normals (none supplied: the filter
- * computes its sliding normals; no capping, constant radius), and writes the
- * tube to tube_path and the polyline to line_path with vtkXMLPolyDataWriter's
- * defaults in every respect (appended, base64-encoded, zlib level 5, UInt32
- * headers) written directly to the final names. Either path may be NULL to
- * skip that file (then its time is not spent).
- * Returns 0 on success; non-zero on failure, with a message naming the step
- * and path copied into err (truncated to errlen - 1 bytes and always
- * NUL-terminated when errlen > 0; err may be NULL when errlen == 0). */
-int fk_vtk_peer_tube_and_write(const double *xyz, size_t n, double radius,
-                               int sides, const char *tube_path,
-                               const char *line_path, char *err,
-                               size_t errlen);
-
 #ifdef __cplusplus
 }
 #endif
 
-#endif /* FRENETKIT_VTK_WRITER_H */
+#endif /* FRENETKIT_VTK_POLY_H */

@@ -45,7 +45,7 @@
 
 #include "frenetkit/surface.h"
 #include "frenetkit/types.h"
-#include "frenetkit/vtk/poly.h"
+#include "frenetkit/vtk/poly_write.h"
 
 #ifdef __cplusplus
 extern "C" {
