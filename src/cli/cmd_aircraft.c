@@ -19,6 +19,7 @@
 #include "frenetkit/sample_diff.h"
 #include "frenetkit/so3.h"
 #include "frenetkit/vec3.h"
+#include "frenetkit/vtk/poly_read.h"
 #include "rider_arrays.h"
 
 static const char help_head[] =
