@@ -213,7 +213,7 @@ MUTANTS = [
      VERIFY, "alpha' off by 1e-7 of its size, the bars 10^6 times larger to cover it"),
     ("seed_ignored", "src/chapter/claims/common.c",
      "  g->state = ctx->seed ^ h;", "  g->state = h;",
-     VERIFY, "fk_vrng_init ignores the seed"),
+     VERIFY, "vrng_init ignores the seed"),
     ("frame_det_minus_1", "src/core/frenet.c",
      "  f.N = fk_vec3_cross(f.B, f.T);", "  f.N = fk_vec3_cross(f.T, f.B);",
      VERIFY, "N = T x B: every frame has det -1"),

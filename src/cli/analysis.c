@@ -15,27 +15,27 @@
 #include "rotation_files.h"
 #include "scene.h"
 
-const char fk_analysis_options_help[] =
+const char analysis_options_help[] =
     "  --order K         difference order 2, 4, 6 or 8 (track: or auto)\n"
     "  --tube-radius R   tube radius (default: 1/50 of the bounding box diagonal)\n"
     "  --tube-sides S    sides of the tube, 3..256 (default 12)\n"
     "  --csv             also write DIR/BASE.csv, one row per sample\n";
 
-void fk_analysis_options_init(fk_analysis_options *o, int default_order) {
-  *o = (fk_analysis_options){.order = default_order, .tube_sides = 12,
+void analysis_options_init(analysis_options *o, int default_order) {
+  *o = (analysis_options){.order = default_order, .tube_sides = 12,
                               .auto_order = default_order == FK_SAMPLE_ORDER_AUTO};
 }
 
-int fk_analysis_option(fk_analysis_options *o, int argc, char **argv, int *i) {
+int analysis_option(analysis_options *o, int argc, char **argv, int *i) {
   const char *a = argv[*i], *v;
   if (!strcmp(a, "--order")) {
     size_t order;
-    if (!(v = fk_option_value(argc, argv, i))) return -1;
+    if (!(v = option_value(argc, argv, i))) return -1;
     if (o->auto_order && !strcmp(v, "auto")) {
       o->order = FK_SAMPLE_ORDER_AUTO;
       return 1;
     }
-    if (fk_parse_size(a, v, 2, 8, &order)) return -1;
+    if (parse_size(a, v, 2, 8, &order)) return -1;
     if (order % 2) {
       message_error("--order '%s' is not one of %s2, 4, 6, 8", v, o->auto_order ? "auto, " : "");
       return -1;
@@ -44,7 +44,7 @@ int fk_analysis_option(fk_analysis_options *o, int argc, char **argv, int *i) {
     return 1;
   }
   if (!strcmp(a, "--tube-radius")) {
-    if (!(v = fk_option_value(argc, argv, i)) || fk_parse_double(a, v, &o->tube_radius))
+    if (!(v = option_value(argc, argv, i)) || parse_double(a, v, &o->tube_radius))
       return -1;
     if (!(o->tube_radius > 0)) {
       message_error("--tube-radius '%s' must be positive", v);
@@ -53,8 +53,8 @@ int fk_analysis_option(fk_analysis_options *o, int argc, char **argv, int *i) {
     return 1;
   }
   if (!strcmp(a, "--tube-sides")) {
-    return (v = fk_option_value(argc, argv, i)) &&
-                   !fk_parse_size(a, v, FK_TUBE_MIN_SIDES, FK_TUBE_MAX_SIDES, &o->tube_sides)
+    return (v = option_value(argc, argv, i)) &&
+                   !parse_size(a, v, FK_TUBE_MIN_SIDES, FK_TUBE_MAX_SIDES, &o->tube_sides)
                ? 1 : -1;
   }
   if (!strcmp(a, "--csv")) {
@@ -64,31 +64,31 @@ int fk_analysis_option(fk_analysis_options *o, int argc, char **argv, int *i) {
   return 0;
 }
 
-int fk_analysis_begin(fk_analysis *a, size_t n) {
-  char err[FK_PATH_MAX + 256];
+int analysis_begin(analysis *a, size_t n) {
+  char err[OUT_PATH_MAX + 256];
   memset(a, 0, sizeof *a);
   if (fk_frames_curve_poly(n, &a->poly, &a->frames, err, sizeof err) != FK_VTK_OK) {
     message_error("%s", err);
     return -1;
   }
-  fk_progress_init(&a->progress, n);
-  fk_progress_stage(&a->progress, "frames", 0);
-  a->frames.progress = fk_progress_show;
+  progress_init(&a->progress, n);
+  progress_stage(&a->progress, "frames", 0);
+  a->frames.progress = progress_show;
   a->frames.progress_ctx = &a->progress;
   return 0;
 }
 
-int fk_analysis_add_rmf(fk_analysis *a) {
-  return fk_add_rmf_arrays(a->poly, &a->frames, &a->rmf, &a->rmf_normal, &a->rmf_binormal);
+int analysis_add_rmf(analysis *a) {
+  return add_rmf_arrays(a->poly, &a->frames, &a->rmf, &a->rmf_normal, &a->rmf_binormal);
 }
 
-void fk_analysis_free(fk_analysis *a) {
-  fk_progress_done(&a->progress);
+void analysis_free(analysis *a) {
+  progress_done(&a->progress);
   fk_vtk_poly_free(a->poly);
   a->poly = NULL;
 }
 
-int fk_analysis_status_error(fk_status st, const char *what, double bad_t, size_t n) {
+int analysis_status_error(fk_status st, const char *what, double bad_t, size_t n) {
   if (st == FK_ENONFINITE)
     message_error("%s is not finite at t = %.17g", what, bad_t);
   else if (st == FK_EDEGENERATE)
@@ -113,42 +113,42 @@ static double default_radius(const fk_frames *f) {
 }
 
 /* Stage DIR/BASE + suffix; NULL after a message. */
-static const char *stage(fk_outset *set, const fk_output_options *out, const char *suffix) {
-  char file[FK_PATH_MAX];
+static const char *stage(outset *set, const output_options *out, const char *suffix) {
+  char file[OUT_PATH_MAX];
   if ((size_t)snprintf(file, sizeof file, "%s%s", out->name, suffix) >= sizeof file) {
     message_error("--name '%s' is too long", out->name);
     return NULL;
   }
-  return fk_outset_add(set, out->dir, file);
+  return outset_add(set, out->dir, file);
 }
 
-int fk_analysis_write(fk_analysis *a, const fk_output_options *out,
-                      const fk_analysis_options *o) {
+int analysis_write(analysis *a, const output_options *out,
+                      const analysis_options *o) {
   fk_frames *f = &a->frames;
-  fk_report *r = &a->report;
-  fk_outset set = {0};
-  char err[FK_PATH_MAX + 256];
+  analysis_report *r = &a->report;
+  outset set = {0};
+  char err[OUT_PATH_MAX + 256];
   int rc = -1;
   r->frames = f;
   r->closure = fk_frames_closure(f);
   r->rmf = &a->rmf;
   r->nfiles = 0;
   const char *curve_tmp, *tube_tmp, *json_tmp, *csv_tmp = NULL, *scene_tmp;
-  if (fk_outset_prepare_dir(out->dir) || !(curve_tmp = stage(&set, out, ".vtp")) ||
+  if (outset_prepare_dir(out->dir) || !(curve_tmp = stage(&set, out, ".vtp")) ||
       !(tube_tmp = stage(&set, out, "_tube.vtp")) || !(json_tmp = stage(&set, out, ".json")) ||
       (o->csv && !(csv_tmp = stage(&set, out, ".csv"))) ||
       !(scene_tmp = stage(&set, out, "_scene.py")))
     goto done;
-  if (fk_scene_write(scene_tmp, out->name, err, sizeof err)) {
-    fk_outset_error(&set, err);
+  if (scene_write(scene_tmp, out->name, err, sizeof err)) {
+    outset_error(&set, err);
     goto done;
   }
-  fk_progress_stage(&a->progress, "writing", 0);
+  progress_stage(&a->progress, "writing", 0);
   if (fk_vtk_poly_write(a->poly, curve_tmp, out->compression, 0) != FK_VTK_OK) {
-    fk_outset_error(&set, fk_vtk_poly_error(a->poly));
+    outset_error(&set, fk_vtk_poly_error(a->poly));
     goto done;
   }
-  fk_progress_stage(&a->progress, "writing", 0.3);
+  progress_stage(&a->progress, "writing", 0.3);
   double radius = o->tube_radius > 0 ? o->tube_radius : default_radius(f);
   /* A track with no Frenet frame anywhere (a straight road; noise that
    * hides every turn) is swept with its rotation-minimising frame, which
@@ -161,20 +161,20 @@ int fk_analysis_write(fk_analysis *a, const fk_output_options *out,
   }
   if (fk_frames_write_tube(&rmf_view, radius, (int)o->tube_sides, tube_tmp, out->compression,
                            err, sizeof err)) {
-    fk_outset_error(&set, err);
+    outset_error(&set, err);
     goto done;
   }
-  fk_progress_stage(&a->progress, "writing", 0.6);
-  if ((csv_tmp && fk_csv_table_write(a->poly, csv_tmp)) ||
-      fk_write_rotation_files(&set, out->dir, out->name, f->quaternion, f->t, f->n,
+  progress_stage(&a->progress, "writing", 0.6);
+  if ((csv_tmp && csv_table_write(a->poly, csv_tmp)) ||
+      write_rotation_files(&set, out->dir, out->name, f->quaternion, f->t, f->n,
                               out->compression))
     goto done;
   for (int i = 0; i < set.n; i++) r->files[r->nfiles++] = set.final_path[i];
-  if (fk_report_write_json(r, json_tmp) || fk_outset_commit(&set)) goto done;
-  fk_progress_done(&a->progress);
-  fk_report_print_summary(r, stdout);
+  if (report_write_json(r, json_tmp) || outset_commit(&set)) goto done;
+  progress_done(&a->progress);
+  report_print_summary(r, stdout);
   rc = 0;
 done:
-  fk_outset_abort(&set);
+  outset_abort(&set);
   return rc;
 }

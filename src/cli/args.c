@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-int fk_parse_double(const char *opt, const char *s, double *out) {
+int parse_double(const char *opt, const char *s, double *out) {
   char *end;
   errno = 0;
   double v = strtod(s, &end);
@@ -24,7 +24,7 @@ int fk_parse_double(const char *opt, const char *s, double *out) {
   return 0;
 }
 
-int fk_parse_size(const char *opt, const char *s, size_t lo, size_t hi,
+int parse_size(const char *opt, const char *s, size_t lo, size_t hi,
                   size_t *out) {
   char *end;
   errno = 0;
@@ -45,7 +45,7 @@ int fk_parse_size(const char *opt, const char *s, size_t lo, size_t hi,
   return 0;
 }
 
-int fk_parse_range(const char *opt, const char *s, double *t0, double *t1) {
+int parse_range(const char *opt, const char *s, double *t0, double *t1) {
   const char *colon = strchr(s, ':');
   if (!colon) {
     message_error("%s '%s' is not of the form T0:T1", opt, s);
@@ -60,7 +60,7 @@ int fk_parse_range(const char *opt, const char *s, double *t0, double *t1) {
   memcpy(first, s, len);
   first[len] = '\0';
   double a, b;
-  if (fk_parse_double(opt, first, &a) || fk_parse_double(opt, colon + 1, &b))
+  if (parse_double(opt, first, &a) || parse_double(opt, colon + 1, &b))
     return -1;
   if (!(a < b)) {
     message_error("%s '%s' is %s: T0 must be below T1", opt, s,
@@ -76,7 +76,7 @@ int fk_parse_range(const char *opt, const char *s, double *t0, double *t1) {
   return 0;
 }
 
-const char *fk_option_value(int argc, char **argv, int *i) {
+const char *option_value(int argc, char **argv, int *i) {
   if (*i + 1 >= argc) {
     message_error("option %s needs a value", argv[*i]);
     return NULL;
@@ -84,7 +84,7 @@ const char *fk_option_value(int argc, char **argv, int *i) {
   return argv[++*i];
 }
 
-int fk_cli_parse_list(const char *opt, const char *s, double *out, int n) {
+int cli_parse_list(const char *opt, const char *s, double *out, int n) {
   char buf[512], label[640];
   const char *p = s;
   int k;
@@ -110,13 +110,13 @@ int fk_cli_parse_list(const char *opt, const char *s, double *out, int n) {
     memcpy(buf, p, piece);
     buf[piece] = '\0';
     snprintf(label, sizeof label, "%s '%s': number %d,", opt, s, k + 1);
-    if (fk_parse_double(label, buf, &out[k])) return -1;
+    if (parse_double(label, buf, &out[k])) return -1;
     p += piece + 1;
   }
   return 0;
 }
 
-int fk_cli_wants_help(int argc, char **argv) {
+int cli_wants_help(int argc, char **argv) {
   for (int i = 1; i < argc; i++)
     if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return 1;
   return 0;

@@ -8,7 +8,7 @@
 #include "frenetkit/mat3.h"
 #include "frenetkit/vec3.h"
 
-int fk_attitude_axes_enu(fk_vec3 point, fk_mat3 *axes, const void *enu) {
+int attitude_axes_enu(fk_vec3 point, fk_mat3 *axes, const void *enu) {
   return fk_geo_enu_reverse(enu, point, NULL, NULL, NULL, axes) == FK_OK ? 0 : -1;
 }
 
@@ -17,7 +17,7 @@ static fk_vec3 to_local(const fk_mat3 *A, fk_vec3 v) {
   return fk_mat3_mulv(fk_mat3_transpose(*A), v);
 }
 
-int fk_add_attitude_arrays(fk_analysis *a, const fk_vec3 *up, const fk_vec3 *left,
+int add_attitude_arrays(analysis *a, const fk_vec3 *up, const fk_vec3 *left,
                            fk_local_axes_fn axes, const void *ctx) {
   const fk_frames *f = &a->frames;
   const size_t n = f->n;

@@ -50,8 +50,8 @@ static const char help_tail[] =
 typedef struct options {
   double speed;
   size_t n;
-  fk_output_options out;
-  fk_analysis_options a;
+  output_options out;
+  analysis_options a;
 } options;
 
 /* One segment's measured attitude: the largest |angle - (23.40)| (deg) in
@@ -75,18 +75,18 @@ typedef struct report_ctx {
 } report_ctx;
 
 static int parse_options(int argc, char **argv, options *o) {
-  fk_output_options_init(&o->out, "aircraft");
-  fk_analysis_options_init(&o->a, 8);
+  output_options_init(&o->out, "aircraft");
+  analysis_options_init(&o->a, 8);
   o->speed = 80;
   o->n = 20000;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *v;
-    int used = fk_output_option(&o->out, argc, argv, &i);
-    if (!used) used = fk_analysis_option(&o->a, argc, argv, &i);
+    int used = output_option(&o->out, argc, argv, &i);
+    if (!used) used = analysis_option(&o->a, argc, argv, &i);
     if (used < 0) return -1;
     if (used) continue;
     if (!strcmp(a, "--speed")) {
-      if (!(v = fk_option_value(argc, argv, &i)) || fk_parse_double(a, v, &o->speed)) return -1;
+      if (!(v = option_value(argc, argv, &i)) || parse_double(a, v, &o->speed)) return -1;
       if (!(o->speed >= FK_AIRCRAFT_SPEED_MIN && o->speed <= FK_AIRCRAFT_SPEED_MAX)) {
         message_error("--speed '%s' is outside [%g, %g] m/s", v, FK_AIRCRAFT_SPEED_MIN,
                      FK_AIRCRAFT_SPEED_MAX);
@@ -95,8 +95,8 @@ static int parse_options(int argc, char **argv, options *o) {
     } else if (!strcmp(a, "-n")) {
       /* 100: the interior of the shortest constant segment (the turn, ~26 s
        * of ~4500 s at 80 m/s) then still holds samples beyond the windows */
-      if (!(v = fk_option_value(argc, argv, &i)) ||
-          fk_parse_size(a, v, 100, FK_FRAMES_MAX_SAMPLES, &o->n))
+      if (!(v = option_value(argc, argv, &i)) ||
+          parse_size(a, v, 100, FK_FRAMES_MAX_SAMPLES, &o->n))
         return -1;
     } else {
       message_error("unknown option '%s' (try 'frenetkit aircraft --help')", a);
@@ -120,7 +120,7 @@ static void max_dev(double *dev, int j, double got, double want) {
 /* The deviations on each segment's interior: the samples whose difference
  * window (the half window each side, plus one) lies inside the segment, so
  * that no stencil straddles a junction. */
-static int measure(const fk_analysis *a, const fk_aircraft_path *p, const fk_vec3 *up,
+static int measure(const analysis *a, const fk_aircraft_path *p, const fk_vec3 *up,
                    const fk_vec3 *left, report_ctx *r) {
   const fk_frames *f = &a->frames;
   const double *heading = NULL, *pitch = NULL, *roll = NULL;
@@ -266,36 +266,36 @@ static void section_summary(FILE *o, const void *ctx) {
   fprintf(o, "  end        %.3g m from Paris at height %.6g m\n", r->end_distance, r->end_h);
 }
 
-int fk_cmd_aircraft(int argc, char **argv) {
-  if (fk_cli_wants_help(argc, argv)) {
+int cmd_aircraft(int argc, char **argv) {
+  if (cli_wants_help(argc, argv)) {
     fputs(help_head, stdout);
-    fputs(fk_output_options_help, stdout);
-    fputs(fk_analysis_options_help, stdout);
+    fputs(output_options_help, stdout);
+    fputs(analysis_options_help, stdout);
     fputs(help_tail, stdout);
-    return FK_EXIT_OK;
+    return CLI_EXIT_OK;
   }
   options o;
-  if (parse_options(argc, argv, &o)) return FK_EXIT_USAGE;
+  if (parse_options(argc, argv, &o)) return CLI_EXIT_USAGE;
   fk_aircraft_path path;
   report_ctx rep = {0};
   char err[256];
   if (fk_aircraft_path_init(&path, o.speed, FK_STANDARD_GRAVITY, err, sizeof err)) {
     message_error("%s", err);
     fk_aircraft_path_free(&path);
-    return FK_EXIT_FAILURE;
+    return CLI_EXIT_FAILURE;
   }
-  int rc = FK_EXIT_FAILURE;
-  fk_analysis a;
+  int rc = CLI_EXIT_FAILURE;
+  analysis a;
   double *t = malloc(o.n * sizeof *t);
   fk_vec3 *p = malloc(o.n * sizeof *p);
-  fk_rider_cli rider;
-  fk_rider_cli_init(&rider);
+  rider_cli rider;
+  rider_cli_init(&rider);
   if (!t || !p) {
     message_error("cannot allocate %zu samples", o.n);
     memset(&a, 0, sizeof a);
     goto done;
   }
-  if (fk_analysis_begin(&a, o.n)) goto done;
+  if (analysis_begin(&a, o.n)) goto done;
   for (size_t i = 0; i < o.n; i++) {
     t[i] = fk_curve_sample_t(0, path.t_end, (long)o.n, (long)i);
     p[i] = fk_aircraft_alpha(t[i], &path);
@@ -305,7 +305,7 @@ int fk_cmd_aircraft(int argc, char **argv) {
   fk_sample_info info;
   fk_status st = fk_frames_from_samples_into(t, p, &so, &a.frames, &info);
   if (st != FK_OK) {
-    fk_analysis_status_error(st, "aircraft", info.bad_index < o.n ? t[info.bad_index] : 0, o.n);
+    analysis_status_error(st, "aircraft", info.bad_index < o.n ? t[info.bad_index] : 0, o.n);
     goto done;
   }
   rep.path = &path;
@@ -316,15 +316,15 @@ int fk_cmd_aircraft(int argc, char **argv) {
   a.report.curve = &curve;
   a.report.t0 = 0;
   a.report.t1 = path.t_end;
-  if (fk_report_add_section(&a.report,
-                            (fk_report_section){section_json, section_summary, &rep}) ||
-      fk_analysis_add_rmf(&a) || fk_add_rider_arrays(&a, &rider, 1, NULL) ||
-      fk_add_attitude_arrays(&a, rider.up, rider.left, fk_attitude_axes_enu, path.runway) ||
-      measure(&a, &path, rider.up, rider.left, &rep) || fk_analysis_write(&a, &o.out, &o.a))
+  if (report_add_section(&a.report,
+                            (report_section){section_json, section_summary, &rep}) ||
+      analysis_add_rmf(&a) || add_rider_arrays(&a, &rider, 1, NULL) ||
+      add_attitude_arrays(&a, rider.up, rider.left, attitude_axes_enu, path.runway) ||
+      measure(&a, &path, rider.up, rider.left, &rep) || analysis_write(&a, &o.out, &o.a))
     goto done;
-  rc = FK_EXIT_OK;
+  rc = CLI_EXIT_OK;
 done:
-  fk_analysis_free(&a);
+  analysis_free(&a);
   free(t);
   free(p);
   fk_aircraft_path_free(&path);

@@ -39,43 +39,43 @@ static const char help_tail[] =
     "exit status: 0 success, 1 failure (e.g. no Frenet frame), 2 usage error.\n";
 
 typedef struct options {
-  fk_curve_options c;
-  fk_analysis_options a;
-  fk_rider_cli rider;
+  curve_options c;
+  analysis_options a;
+  rider_cli rider;
 } options;
 
 static int parse_options(int argc, char **argv, options *o) {
-  if (fk_curve_options_init(&o->c, argc, argv, fk_catalog_find, "frenetkit list", 1)) return -1;
-  fk_analysis_options_init(&o->a, 8);
-  fk_rider_cli_init(&o->rider);
+  if (curve_options_init(&o->c, argc, argv, fk_catalog_find, "frenetkit list", 1)) return -1;
+  analysis_options_init(&o->a, 8);
+  rider_cli_init(&o->rider);
   for (int i = 2; i < argc; i++) {
-    int used = fk_curve_option(&o->c, argc, argv, &i);
-    if (!used) used = fk_analysis_option(&o->a, argc, argv, &i);
-    if (!used) used = fk_rider_option(&o->rider, argc, argv, &i);
+    int used = curve_option(&o->c, argc, argv, &i);
+    if (!used) used = analysis_option(&o->a, argc, argv, &i);
+    if (!used) used = rider_option(&o->rider, argc, argv, &i);
     if (used < 0) return -1;
     if (!used) {
       message_error("unknown option '%s' (try 'frenetkit analyze --help')", argv[i]);
       return -1;
     }
   }
-  if (fk_rider_options_check(&o->rider, 0)) return -1;
-  return fk_curve_options_finish(&o->c);
+  if (rider_options_check(&o->rider, 0)) return -1;
+  return curve_options_finish(&o->c);
 }
 
 /* The limits table (23.45) and the loop closed by the limit frame. */
-static int add_limits(const options *o, fk_report *r) {
+static int add_limits(const options *o, analysis_report *r) {
   const fk_mat3 *L = &o->c.curve->limit_frame;
   fk_vec3 N_inf = {L->m[0][1], L->m[1][1], L->m[2][1]};
   fk_vec3 B_inf = {L->m[0][2], L->m[1][2], L->m[2][2]};
-  double t[FK_LIMIT_ROWS];
-  for (int i = 0; i < FK_LIMIT_ROWS / 2; i++) {
+  double t[LIMIT_ROWS];
+  for (int i = 0; i < LIMIT_ROWS / 2; i++) {
     t[i] = -pow(10.0, i + 1);
-    t[FK_LIMIT_ROWS / 2 + i] = pow(10.0, i + 1);
+    t[LIMIT_ROWS / 2 + i] = pow(10.0, i + 1);
   }
   /* 4000 samples of s = atan t keep consecutive frames of the twisted cubic
    * within a few degrees, far below the pi/2 where the lift is ambiguous. */
   if (fk_limit_table(o->c.curve->alpha, o->c.ctx, o->a.order, N_inf, B_inf, t,
-                     FK_LIMIT_ROWS, r->limits) != FK_OK ||
+                     LIMIT_ROWS, r->limits) != FK_OK ||
       fk_limit_loop_lift(o->c.curve->alpha, o->c.ctx, o->a.order, *L, 4000,
                          &r->loop_lift_closed, &r->loop_max_gap) != FK_OK) {
     message_error("%s: the frame cannot be computed far along the curve", o->c.curve->name);
@@ -85,42 +85,42 @@ static int add_limits(const options *o, fk_report *r) {
   return 0;
 }
 
-int fk_cmd_analyze(int argc, char **argv) {
-  if (fk_cli_wants_help(argc, argv)) {
+int cmd_analyze(int argc, char **argv) {
+  if (cli_wants_help(argc, argv)) {
     fputs(help_head, stdout);
-    fputs(fk_curve_options_help, stdout);
-    fputs(fk_output_options_help, stdout);
-    fputs(fk_analysis_options_help, stdout);
-    fputs(fk_rider_options_help, stdout);
+    fputs(curve_options_help, stdout);
+    fputs(output_options_help, stdout);
+    fputs(analysis_options_help, stdout);
+    fputs(rider_options_help, stdout);
     fputs(help_tail, stdout);
-    return FK_EXIT_OK;
+    return CLI_EXIT_OK;
   }
   options o = {0};
   if (parse_options(argc, argv, &o)) {
-    fk_curve_options_free(&o.c);
-    return FK_EXIT_USAGE;
+    curve_options_free(&o.c);
+    return CLI_EXIT_USAGE;
   }
-  int rc = FK_EXIT_FAILURE;
-  fk_analysis a;
-  if (fk_analysis_begin(&a, o.c.n)) goto done;
+  int rc = CLI_EXIT_FAILURE;
+  analysis a;
+  if (analysis_begin(&a, o.c.n)) goto done;
   double bad_t = 0;
   fk_status st = fk_frames_compute_into(o.c.curve->alpha, o.c.ctx, o.c.t0, o.c.t1,
                                         o.a.order, &a.frames, &bad_t);
   if (st != FK_OK) {
-    fk_analysis_status_error(st, o.c.curve->name, bad_t, o.c.n);
+    analysis_status_error(st, o.c.curve->name, bad_t, o.c.n);
     goto done;
   }
   a.report.curve = o.c.curve;
   a.report.params = o.c.params;
   a.report.t0 = o.c.t0;
   a.report.t1 = o.c.t1;
-  if (fk_analysis_add_rmf(&a) || (o.c.curve->has_limit_frame && add_limits(&o, &a.report)) ||
-      (fk_rider_wanted(&o.rider, 0) && fk_add_rider_arrays(&a, &o.rider, 0, NULL)) ||
-      fk_analysis_write(&a, &o.c.out, &o.a))
+  if (analysis_add_rmf(&a) || (o.c.curve->has_limit_frame && add_limits(&o, &a.report)) ||
+      (rider_wanted(&o.rider, 0) && add_rider_arrays(&a, &o.rider, 0, NULL)) ||
+      analysis_write(&a, &o.c.out, &o.a))
     goto done;
-  rc = FK_EXIT_OK;
+  rc = CLI_EXIT_OK;
 done:
-  fk_analysis_free(&a);
-  fk_curve_options_free(&o.c);
+  analysis_free(&a);
+  curve_options_free(&o.c);
   return rc;
 }

@@ -67,7 +67,7 @@ static int parse_options(int argc, char **argv, options *o) {
     input_kind k = IN_NONE;
     int n = 0;
     if (!strcmp(a, "--seq")) {
-      if (!(v = fk_option_value(argc, argv, &i))) return -1;
+      if (!(v = option_value(argc, argv, &i))) return -1;
       if (fk_euler_seq_parse(v, &o->seq)) {
         message_error("--seq '%s' is not one of xyz xzy yxz yzx zxy zyx xyx xzx yxy "
                      "yzy zxz zyz", v);
@@ -97,7 +97,7 @@ static int parse_options(int argc, char **argv, options *o) {
                    "(already %s)", a, o->input_opt);
       return -1;
     }
-    if (!(v = fk_option_value(argc, argv, &i)) || fk_cli_parse_list(a, v, o->v, n))
+    if (!(v = option_value(argc, argv, &i)) || cli_parse_list(a, v, o->v, n))
       return -1;
     o->kind = k;
     o->input_opt = a;
@@ -160,7 +160,7 @@ static int forward(const options *o) {
     if (has_axis) printf("[%.17g, %.17g, %.17g]", axis.x, axis.y, axis.z);
     else printf("null");
     printf(", \"angle_deg\": %.17g, \"angle_rad\": %.17g}\n", angle * (180 / FK_PI), angle);
-    return FK_EXIT_OK;
+    return CLI_EXIT_OK;
   }
   printf("%s about %s axes: R = ", name, frame_name(o->frame));
   print_product(o, deg);
@@ -171,7 +171,7 @@ static int forward(const options *o) {
   if (has_axis) printf("axis       %.15g, %.15g, %.15g\n", axis.x, axis.y, axis.z);
   else puts("axis       none (the identity rotation)");
   printf("angle      %.15g deg (%.15g rad)\n", angle * (180 / FK_PI), angle);
-  return FK_EXIT_OK;
+  return CLI_EXIT_OK;
 }
 
 static int inverse(const options *o) {
@@ -186,20 +186,20 @@ static int inverse(const options *o) {
       message_error("--matrix is not a rotation: its distance from SO(3) (max of "
                    "|R^T R - I| and |det R - 1|) is %.3g, above the tolerance %.0e",
                    so3, FK_EULER_CLI_SO3_TOL);
-      return FK_EXIT_FAILURE;
+      return CLI_EXIT_FAILURE;
     }
   } else {
     fk_quat q = fk_quat_make(o->v[0], o->v[1], o->v[2], o->v[3]);
     if (!(fk_quat_norm(q) > 0)) {
       message_error("--quat '%s' has norm 0: it represents no rotation", o->input_value);
-      return FK_EXIT_FAILURE;
+      return CLI_EXIT_FAILURE;
     }
     R = fk_quat_to_mat3(q);
   }
   lock = fk_euler_from_mat3(o->seq, o->frame, R, ang);
   if (lock < 0) { /* cannot happen for finite, checked input */
     message_error("the decomposition failed");
-    return FK_EXIT_FAILURE;
+    return CLI_EXIT_FAILURE;
   }
   recon = fk_mat3_max_abs(fk_mat3_sub(fk_euler_to_mat3(o->seq, o->frame, ang), R));
   for (k = 0; k < 3; k++) deg[k] = ang[k] * (180 / FK_PI);
@@ -210,7 +210,7 @@ static int inverse(const options *o) {
            "\"so3_residual\": %.17g, \"reconstruction_error\": %.17g}\n",
            name, frame_name(o->frame), deg[0], deg[1], deg[2], ang[0], ang[1], ang[2],
            lock ? "true" : "false", so3, recon);
-    return FK_EXIT_OK;
+    return CLI_EXIT_OK;
   }
   printf("%s about %s axes: R = ", name, frame_name(o->frame));
   print_product(o, deg);
@@ -223,20 +223,20 @@ static int inverse(const options *o) {
   else
     printf("gimbal lock no\n");
   printf("max |R(angles) - R| %.3g\n", recon);
-  return FK_EXIT_OK;
+  return CLI_EXIT_OK;
 }
 
-int fk_cmd_euler(int argc, char **argv) {
+int cmd_euler(int argc, char **argv) {
   options o;
   int i;
   for (i = 1; i < argc; i++)
     if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
       fputs(help, stdout);
-      return FK_EXIT_OK;
+      return CLI_EXIT_OK;
     }
   memset(&o, 0, sizeof o);
   o.frame = FK_EULER_MOVING;
-  if (parse_options(argc, argv, &o)) return FK_EXIT_USAGE;
+  if (parse_options(argc, argv, &o)) return CLI_EXIT_USAGE;
   if (o.kind == IN_DEG || o.kind == IN_RAD) return forward(&o);
   return inverse(&o);
 }

@@ -46,8 +46,8 @@ typedef struct options {
   double from[2], to[2], height;
   int ecef;
   size_t n;
-  fk_output_options out;
-  fk_analysis_options a;
+  output_options out;
+  analysis_options a;
 } options;
 
 /* What was measured along the path: the geodesic's normal angle (rad) or
@@ -62,7 +62,7 @@ typedef struct measured {
 static const char *kind_word(fk_geo_kind k) { return k == FK_GEO_RHUMB ? "rhumb" : "geodesic"; }
 
 static int parse_point(const char *opt, const char *s, double ll[2]) {
-  if (fk_cli_parse_list(opt, s, ll, 2)) return -1;
+  if (cli_parse_list(opt, s, ll, 2)) return -1;
   if (ll[0] < -90 || ll[0] > 90) {
     message_error("%s '%s': latitude %.17g is outside [-90, 90]", opt, s, ll[0]);
     return -1;
@@ -71,36 +71,36 @@ static int parse_point(const char *opt, const char *s, double ll[2]) {
 }
 
 static int parse_options(int argc, char **argv, options *o) {
-  fk_output_options_init(&o->out, kind_word(o->kind));
-  fk_analysis_options_init(&o->a, 8);
+  output_options_init(&o->out, kind_word(o->kind));
+  analysis_options_init(&o->a, 8);
   o->n = 1000;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *v;
-    int used = fk_output_option(&o->out, argc, argv, &i);
-    if (!used) used = fk_analysis_option(&o->a, argc, argv, &i);
+    int used = output_option(&o->out, argc, argv, &i);
+    if (!used) used = analysis_option(&o->a, argc, argv, &i);
     if (used < 0) return -1;
     if (used) continue;
     if (!strcmp(a, "--from") || !strcmp(a, "--to")) {
       int from = !strcmp(a, "--from");
-      if (!(v = fk_option_value(argc, argv, &i)) || parse_point(a, v, from ? o->from : o->to))
+      if (!(v = option_value(argc, argv, &i)) || parse_point(a, v, from ? o->from : o->to))
         return -1;
       *(from ? &o->from_s : &o->to_s) = v;
     } else if (!strcmp(a, "--height")) {
-      if (!(v = fk_option_value(argc, argv, &i)) || fk_parse_double(a, v, &o->height)) return -1;
+      if (!(v = option_value(argc, argv, &i)) || parse_double(a, v, &o->height)) return -1;
       if (!(fabs(o->height) < 1e7)) {
         message_error("--height '%s' is not below 1e7 m in size", v);
         return -1;
       }
     } else if (!strcmp(a, "--frame")) {
-      if (!(v = fk_option_value(argc, argv, &i))) return -1;
+      if (!(v = option_value(argc, argv, &i))) return -1;
       if (strcmp(v, "ecef") && strcmp(v, "enu")) {
         message_error("--frame '%s' is not ecef or enu", v);
         return -1;
       }
       o->ecef = !strcmp(v, "ecef");
     } else if (!strcmp(a, "-n")) {
-      if (!(v = fk_option_value(argc, argv, &i)) ||
-          fk_parse_size(a, v, 2, FK_FRAMES_MAX_SAMPLES, &o->n))
+      if (!(v = option_value(argc, argv, &i)) ||
+          parse_size(a, v, 2, FK_FRAMES_MAX_SAMPLES, &o->n))
         return -1;
     } else {
       message_error("unknown option '%s' (try 'frenetkit %s --help')", a, kind_word(o->kind));
@@ -125,7 +125,7 @@ static fk_vec3 col(fk_mat3 R, int j) { return fk_vec3_make(R.m[0][j], R.m[1][j],
  * case with the bound there: geodesic, the angle (rad) between N and minus
  * the local up (regular samples; 0 where degenerate); rhumb, |azimuth of T
  * in the local frame - the line's azimuth| (deg). */
-static int measure(fk_analysis *a, const fk_geo_path *p, measured *m) {
+static int measure(analysis *a, const fk_geo_path *p, measured *m) {
   const fk_frames *f = &a->frames;
   int geodesic = m->o->kind == FK_GEO_GEODESIC;
   double *dev = fk_vtk_poly_array_f64(a->poly, geodesic ? "normal_angle" : "azimuth_deviation", 1);
@@ -205,20 +205,20 @@ static void section_summary(FILE *o, const void *ctx) {
 }
 
 static int run(fk_geo_kind kind, int argc, char **argv) {
-  if (fk_cli_wants_help(argc, argv)) {
+  if (cli_wants_help(argc, argv)) {
     int g = kind == FK_GEO_GEODESIC;
     printf(help_fmt, g ? "geodesic" : "rhumb   ", g ? "geodesic" : "rhumb line (constant azimuth)",
            g ? "normal_angle (rad, between N and the inward ellipsoid normal:\n"
                "0 on a geodesic at height 0, O(e^2 H / R) at height H)"
              : "azimuth_deviation (deg, T's azimuth minus the line's: 0 at height 0)",
            g ? "the largest normal angle" : "the largest azimuth deviation");
-    fputs(fk_output_options_help, stdout);
-    fputs(fk_analysis_options_help, stdout);
+    fputs(output_options_help, stdout);
+    fputs(analysis_options_help, stdout);
     fputs(help_tail, stdout);
-    return FK_EXIT_OK;
+    return CLI_EXIT_OK;
   }
   options o = {.kind = kind};
-  if (parse_options(argc, argv, &o)) return FK_EXIT_USAGE;
+  if (parse_options(argc, argv, &o)) return CLI_EXIT_USAGE;
   fk_geo_enu *enu = NULL;
   fk_geo_path *path = NULL;
   if ((!o.ecef && fk_geo_enu_create(o.from[0], o.from[1], o.height, &enu) != FK_OK) ||
@@ -226,7 +226,7 @@ static int run(fk_geo_kind kind, int argc, char **argv) {
           FK_OK) {
     message_error("--from '%s' --to '%s': %s", o.from_s, o.to_s, fk_geo_error());
     fk_geo_enu_free(enu);
-    return FK_EXIT_USAGE;
+    return CLI_EXIT_USAGE;
   }
   fk_geo_enu_free(enu); /* the path keeps its own copy */
   measured m = {.o = &o, .length = fk_geo_path_length(path)};
@@ -237,29 +237,29 @@ static int run(fk_geo_kind kind, int argc, char **argv) {
            o.to[1], o.height);
   fk_curve curve = {.name = kind_word(kind), .summary = summary, .t0 = 0, .t1 = m.length,
                     .alpha = fk_geo_path_alpha};
-  int rc = FK_EXIT_FAILURE;
-  fk_analysis a;
-  if (fk_analysis_begin(&a, o.n)) goto done;
+  int rc = CLI_EXIT_FAILURE;
+  analysis a;
+  if (analysis_begin(&a, o.n)) goto done;
   double bad_t = 0;
   fk_status st = fk_frames_compute_into(fk_geo_path_alpha, path, 0, m.length, o.a.order,
                                         &a.frames, &bad_t);
   if (st != FK_OK) {
-    fk_analysis_status_error(st, curve.name, bad_t, o.n);
+    analysis_status_error(st, curve.name, bad_t, o.n);
     goto done;
   }
   a.report.curve = &curve;
   a.report.t0 = 0;
   a.report.t1 = m.length;
-  if (fk_report_add_section(&a.report, (fk_report_section){section_json, section_summary, &m}) ||
-      fk_analysis_add_rmf(&a) || fk_add_attitude_arrays(&a, NULL, NULL, path_axes, path) ||
-      measure(&a, path, &m) || fk_analysis_write(&a, &o.out, &o.a))
+  if (report_add_section(&a.report, (report_section){section_json, section_summary, &m}) ||
+      analysis_add_rmf(&a) || add_attitude_arrays(&a, NULL, NULL, path_axes, path) ||
+      measure(&a, path, &m) || analysis_write(&a, &o.out, &o.a))
     goto done;
-  rc = FK_EXIT_OK;
+  rc = CLI_EXIT_OK;
 done:
-  fk_analysis_free(&a);
+  analysis_free(&a);
   fk_geo_path_free(path);
   return rc;
 }
 
-int fk_cmd_geodesic(int argc, char **argv) { return run(FK_GEO_GEODESIC, argc, argv); }
-int fk_cmd_rhumb(int argc, char **argv) { return run(FK_GEO_RHUMB, argc, argv); }
+int cmd_geodesic(int argc, char **argv) { return run(FK_GEO_GEODESIC, argc, argv); }
+int cmd_rhumb(int argc, char **argv) { return run(FK_GEO_RHUMB, argc, argv); }

@@ -13,15 +13,15 @@ static const char *periodicity(const fk_curve *c) {
   }
 }
 
-int fk_cmd_list(int argc, char **argv) {
+int cmd_list(int argc, char **argv) {
   for (int i = 1; i < argc; i++) {
     if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
       puts("usage: frenetkit list\n\nPrints the curve catalog: each curve's formula, its parameters\n"
            "with their defaults, its default range and its period.");
-      return FK_EXIT_OK;
+      return CLI_EXIT_OK;
     }
     message_error("unknown option '%s'", argv[i]);
-    return FK_EXIT_USAGE;
+    return CLI_EXIT_USAGE;
   }
   for (int i = 0; i < fk_catalog_count(); i++) {
     const fk_curve *c = fk_catalog_at(i);
@@ -32,5 +32,5 @@ int fk_cmd_list(int argc, char **argv) {
     for (int k = 0; k < c->nparams; k++)
       printf("  -p %s=%g  %s\n", c->params[k].name, c->params[k].value, c->params[k].doc);
   }
-  return FK_EXIT_OK;
+  return CLI_EXIT_OK;
 }

@@ -50,14 +50,14 @@ static void print_quat_text(fk_quat q) {
 
 static int parse_quat(const char *what, const char *s, fk_quat *q) {
   double v[4];
-  if (fk_cli_parse_list(what, s, v, 4)) return -1;
+  if (cli_parse_list(what, s, v, 4)) return -1;
   *q = fk_quat_make(v[0], v[1], v[2], v[3]);
   return 0;
 }
 
 static int parse_vec(const char *what, const char *s, fk_vec3 *w) {
   double v[3];
-  if (fk_cli_parse_list(what, s, v, 3)) return -1;
+  if (cli_parse_list(what, s, v, 3)) return -1;
   *w = fk_vec3_make(v[0], v[1], v[2]);
   return 0;
 }
@@ -74,7 +74,7 @@ static int need_nonzero(const char *op, const char *s, fk_quat q) {
   return 0;
 }
 
-int fk_cmd_quat(int argc, char **argv) {
+int cmd_quat(int argc, char **argv) {
   const char *args[64];
   int nargs = 0, json = 0, i, want;
   const char *op;
@@ -82,7 +82,7 @@ int fk_cmd_quat(int argc, char **argv) {
   for (i = 1; i < argc; i++) {
     if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
       fputs(help, stdout);
-      return FK_EXIT_OK;
+      return CLI_EXIT_OK;
     }
   }
   for (i = 1; i < argc; i++) {
@@ -91,17 +91,17 @@ int fk_cmd_quat(int argc, char **argv) {
       json = 1;
     } else if (a[0] == '-' && a[1] == '-') {
       message_error("unknown option '%s' (try 'frenetkit quat --help')", a);
-      return FK_EXIT_USAGE;
+      return CLI_EXIT_USAGE;
     } else if (nargs < (int)(sizeof args / sizeof args[0])) {
       args[nargs++] = a;
     } else {
       message_error("too many arguments (at most %d)", (int)(sizeof args / sizeof args[0]));
-      return FK_EXIT_USAGE;
+      return CLI_EXIT_USAGE;
     }
   }
   if (nargs == 0) {
     message_error("no operation given (try 'frenetkit quat --help')");
-    return FK_EXIT_USAGE;
+    return CLI_EXIT_USAGE;
   }
   op = args[0];
   if (!strcmp(op, "mul")) want = -2;
@@ -111,34 +111,34 @@ int fk_cmd_quat(int argc, char **argv) {
   else if (!strcmp(op, "rotate") || !strcmp(op, "from-axis-angle")) want = 2;
   else {
     message_error("unknown operation '%s' (try 'frenetkit quat --help')", op);
-    return FK_EXIT_USAGE;
+    return CLI_EXIT_USAGE;
   }
   if ((want > 0 && nargs - 1 != want) || (want < 0 && nargs - 1 < -want)) {
     message_error("%s takes %s%d argument%s, got %d", op, want < 0 ? "at least " : "",
                  want < 0 ? -want : want, (want == 1 ? "" : "s"), nargs - 1);
-    return FK_EXIT_USAGE;
+    return CLI_EXIT_USAGE;
   }
 
   if (!strcmp(op, "from-axis-angle")) {
     fk_vec3 axis;
     double deg;
     if (parse_vec("from-axis-angle: axis", args[1], &axis) ||
-        fk_parse_double("from-axis-angle: angle", args[2], &deg))
-      return FK_EXIT_USAGE;
+        parse_double("from-axis-angle: angle", args[2], &deg))
+      return CLI_EXIT_USAGE;
     if (!(fk_vec3_norm(axis) > 0)) {
       message_error("from-axis-angle: axis '%s' is zero: it has no direction", args[1]);
-      return FK_EXIT_FAILURE;
+      return CLI_EXIT_FAILURE;
     }
     r = fk_quat_from_axis_angle(axis, deg * (FK_PI / 180));
     goto print_quat;
   }
-  if (parse_quat(op, args[1], &q)) return FK_EXIT_USAGE;
+  if (parse_quat(op, args[1], &q)) return CLI_EXIT_USAGE;
 
   if (!strcmp(op, "mul")) {
     r = q;
     for (i = 2; i < nargs; i++) {
       fk_quat p;
-      if (parse_quat(op, args[i], &p)) return FK_EXIT_USAGE;
+      if (parse_quat(op, args[i], &p)) return CLI_EXIT_USAGE;
       r = fk_quat_mul(r, p);
     }
     goto print_quat;
@@ -156,9 +156,9 @@ int fk_cmd_quat(int argc, char **argv) {
     } else {
       printf("norm %.15g\n", n);
     }
-    return FK_EXIT_OK;
+    return CLI_EXIT_OK;
   }
-  if (need_nonzero(op, args[1], q)) return FK_EXIT_FAILURE;
+  if (need_nonzero(op, args[1], q)) return CLI_EXIT_FAILURE;
   if (!strcmp(op, "inverse")) {
     r = fk_quat_inv(q);
     goto print_quat;
@@ -169,13 +169,13 @@ int fk_cmd_quat(int argc, char **argv) {
   }
   if (!strcmp(op, "rotate")) {
     fk_vec3 w, out;
-    if (parse_vec("rotate: vector", args[2], &w)) return FK_EXIT_USAGE;
+    if (parse_vec("rotate: vector", args[2], &w)) return CLI_EXIT_USAGE;
     out = fk_quat_rotate(q, w);
     if (json)
       printf("{\"op\": \"rotate\", \"vector\": [%.17g, %.17g, %.17g]}\n", out.x, out.y, out.z);
     else
       printf("vector %.15g, %.15g, %.15g\n", out.x, out.y, out.z);
-    return FK_EXIT_OK;
+    return CLI_EXIT_OK;
   }
   if (!strcmp(op, "matrix")) {
     fk_mat3 R = fk_quat_to_mat3(q);
@@ -189,7 +189,7 @@ int fk_cmd_quat(int argc, char **argv) {
       for (i = 0; i < 3; i++)
         printf("  %22.15g %22.15g %22.15g\n", R.m[i][0], R.m[i][1], R.m[i][2]);
     }
-    return FK_EXIT_OK;
+    return CLI_EXIT_OK;
   }
   /* axis-angle */
   {
@@ -206,7 +206,7 @@ int fk_cmd_quat(int argc, char **argv) {
       else puts("axis  none (the identity rotation)");
       printf("angle %.15g deg (%.15g rad)\n", angle * (180 / FK_PI), angle);
     }
-    return FK_EXIT_OK;
+    return CLI_EXIT_OK;
   }
 
 print_quat:
@@ -218,5 +218,5 @@ print_quat:
     printf("quaternion ");
     print_quat_text(r);
   }
-  return FK_EXIT_OK;
+  return CLI_EXIT_OK;
 }

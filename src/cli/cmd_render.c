@@ -53,7 +53,7 @@ static int parse_wxh(const char *s, long *w, long *h) {
   return *w >= SIZE_MIN && *w <= SIZE_MAX && *h >= SIZE_MIN && *h <= SIZE_MAX ? 0 : -1;
 }
 
-/* 1 to go on, FK_EXIT_OK after --help, FK_EXIT_USAGE after a message. */
+/* 1 to go on, CLI_EXIT_OK after --help, CLI_EXIT_USAGE after a message. */
 static int parse(int argc, char **argv, render_options *o) {
   *o = (render_options){.width = 1800, .height = 600, .frames = 60};
   int frames_given = 0;
@@ -61,44 +61,44 @@ static int parse(int argc, char **argv, render_options *o) {
     const char *a = argv[i], *v;
     if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
       fputs(help, stdout);
-      return FK_EXIT_OK;
+      return CLI_EXIT_OK;
     } else if (!strcmp(a, "--png")) {
-      if (!(v = fk_option_value(argc, argv, &i))) return FK_EXIT_USAGE;
+      if (!(v = option_value(argc, argv, &i))) return CLI_EXIT_USAGE;
       if (!*v) {
         message_error("--png '' names no file");
-        return FK_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
       }
       o->png = v;
     } else if (!strcmp(a, "--size")) {
-      if (!(v = fk_option_value(argc, argv, &i))) return FK_EXIT_USAGE;
+      if (!(v = option_value(argc, argv, &i))) return CLI_EXIT_USAGE;
       if (parse_wxh(v, &o->width, &o->height)) {
         message_error("--size '%s' is not WxH with W and H whole numbers in %d..%d", v,
                      SIZE_MIN, SIZE_MAX);
-        return FK_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
       }
     } else if (!strcmp(a, "--movie")) {
       o->movie = 1;
     } else if (!strcmp(a, "--frames")) {
-      if (!(v = fk_option_value(argc, argv, &i)) || fk_parse_size(a, v, 1, 10000, &o->frames))
-        return FK_EXIT_USAGE;
+      if (!(v = option_value(argc, argv, &i)) || parse_size(a, v, 1, 10000, &o->frames))
+        return CLI_EXIT_USAGE;
       frames_given = 1;
     } else if (a[0] == '-' && a[1]) {
       message_error("unknown option '%s'", a);
-      return FK_EXIT_USAGE;
+      return CLI_EXIT_USAGE;
     } else if (o->target) {
       message_error("one DIR/NAME only ('%s' and '%s')", o->target, a);
-      return FK_EXIT_USAGE;
+      return CLI_EXIT_USAGE;
     } else {
       o->target = a;
     }
   }
   if (!o->target) {
     message_error("which analysis? (frenetkit render DIR/NAME; see --help)");
-    return FK_EXIT_USAGE;
+    return CLI_EXIT_USAGE;
   }
   if (frames_given && !o->movie) {
     message_error("--frames needs --movie");
-    return FK_EXIT_USAGE;
+    return CLI_EXIT_USAGE;
   }
   return 1;
 }
@@ -144,7 +144,7 @@ static int remove_movie_dir(const char *dir) {
   DIR *d = opendir(dir);
   if (!d) return errno == ENOENT ? 0 : -1;
   struct dirent *e;
-  char path[FK_PATH_MAX];
+  char path[OUT_PATH_MAX];
   while ((e = readdir(d))) {
     unsigned k;
     char tail[8];
@@ -193,53 +193,53 @@ static double seconds(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-int fk_cmd_render(int argc, char **argv) {
+int cmd_render(int argc, char **argv) {
   render_options o;
   int rc = parse(argc, argv, &o);
   if (rc != 1) return rc;
-  static char dir[FK_PATH_MAX], name[FK_PATH_MAX], scene[FK_PATH_MAX], pvbatch[FK_PATH_MAX],
-      xvfb[FK_PATH_MAX], png_dir[FK_PATH_MAX], png_name[FK_PATH_MAX], chart[FK_PATH_MAX],
-      movie[FK_PATH_MAX], movie_tmp[FK_PATH_MAX], size_w[16], size_h[16], frames[24];
+  static char dir[OUT_PATH_MAX], name[OUT_PATH_MAX], scene[OUT_PATH_MAX], pvbatch[OUT_PATH_MAX],
+      xvfb[OUT_PATH_MAX], png_dir[OUT_PATH_MAX], png_name[OUT_PATH_MAX], chart[OUT_PATH_MAX],
+      movie[OUT_PATH_MAX], movie_tmp[OUT_PATH_MAX], size_w[16], size_h[16], frames[24];
   struct stat st;
-  if (split(o.target, dir, name, sizeof dir)) return FK_EXIT_FAILURE;
+  if (split(o.target, dir, name, sizeof dir)) return CLI_EXIT_FAILURE;
   if ((size_t)snprintf(scene, sizeof scene, "%s_scene.py", o.target) >= sizeof scene ||
       stat(scene, &st) != 0 || !S_ISREG(st.st_mode)) {
     message_error("no scene '%s' (analyze, track, geodesic, rhumb and aircraft write it: "
                  "frenetkit analyze CURVE -o DIR)", scene);
-    return FK_EXIT_FAILURE;
+    return CLI_EXIT_FAILURE;
   }
   if (find_on_path("pvbatch", pvbatch, sizeof pvbatch)) {
     message_error("pvbatch not found on PATH (Debian: apt-get install paraview python3-paraview)");
-    return FK_EXIT_FAILURE;
+    return CLI_EXIT_FAILURE;
   }
   const char *display = getenv("DISPLAY");
   int headless = !display || !*display;
   if (headless && find_on_path("xvfb-run", xvfb, sizeof xvfb)) {
     message_error("no DISPLAY and xvfb-run not found on PATH (Debian: apt-get install xvfb)");
-    return FK_EXIT_FAILURE;
+    return CLI_EXIT_FAILURE;
   }
   if (o.png) {
-    if (split(o.png, png_dir, png_name, sizeof png_dir)) return FK_EXIT_FAILURE;
+    if (split(o.png, png_dir, png_name, sizeof png_dir)) return CLI_EXIT_FAILURE;
   } else if ((size_t)snprintf(png_dir, sizeof png_dir, "%s", dir) >= sizeof png_dir ||
              (size_t)snprintf(png_name, sizeof png_name, "%s.png", name) >= sizeof png_name) {
     message_error("'%s': path too long", o.target);
-    return FK_EXIT_FAILURE;
+    return CLI_EXIT_FAILURE;
   }
   if ((size_t)snprintf(chart, sizeof chart, "%s_chart.png", name) >= sizeof chart ||
       (size_t)snprintf(movie, sizeof movie, "%s/%s_movie", dir, name) >= sizeof movie ||
       (size_t)snprintf(movie_tmp, sizeof movie_tmp, "%s/.%s_movie.partial.%ld", dir, name,
                        (long)getpid()) >= sizeof movie_tmp) {
     message_error("'%s': path too long", o.target);
-    return FK_EXIT_FAILURE;
+    return CLI_EXIT_FAILURE;
   }
-  fk_outset set = {0};
+  outset set = {0};
   const char *png_tmp, *chart_tmp;
-  if (fk_outset_prepare_dir(png_dir) || !(png_tmp = fk_outset_add(&set, png_dir, png_name)) ||
-      !(chart_tmp = fk_outset_add(&set, dir, chart)))
-    return FK_EXIT_FAILURE;
+  if (outset_prepare_dir(png_dir) || !(png_tmp = outset_add(&set, png_dir, png_name)) ||
+      !(chart_tmp = outset_add(&set, dir, chart)))
+    return CLI_EXIT_FAILURE;
   if (o.movie && mkdir(movie_tmp, 0777) != 0) {
     message_error("cannot create '%s': %s", movie_tmp, strerror(errno));
-    return FK_EXIT_FAILURE;
+    return CLI_EXIT_FAILURE;
   }
   snprintf(size_w, sizeof size_w, "%ld", o.width);
   snprintf(size_h, sizeof size_h, "%ld", o.height);
@@ -274,7 +274,7 @@ int fk_cmd_render(int argc, char **argv) {
   double start = seconds();
   int status = run(args);
   double took = seconds() - start;
-  rc = FK_EXIT_FAILURE;
+  rc = CLI_EXIT_FAILURE;
   if (status != 0) {
     if (status > 0)
       message_error("pvbatch failed on '%s' (exit status %d)", scene, status);
@@ -290,7 +290,7 @@ int fk_cmd_render(int argc, char **argv) {
     goto done;
   }
   int staged = set.n; /* commit empties the set but keeps the names */
-  if (fk_outset_commit(&set)) goto done;
+  if (outset_commit(&set)) goto done;
   for (int i = 0; i < staged; i++) printf("wrote %s\n", set.final_path[i]);
   if (o.movie) {
     if (rename(movie_tmp, movie) != 0) {
@@ -300,9 +300,9 @@ int fk_cmd_render(int argc, char **argv) {
     printf("wrote %s/frame_0000.png .. frame_%04zu.png\n", movie, o.frames - 1);
   }
   printf("rendered %ldx%ld in %.1f s\n", o.width, o.height, took);
-  rc = FK_EXIT_OK;
+  rc = CLI_EXIT_OK;
 done:
-  fk_outset_abort(&set);
-  if (o.movie && rc != FK_EXIT_OK) remove_movie_dir(movie_tmp);
+  outset_abort(&set);
+  if (o.movie && rc != CLI_EXIT_OK) remove_movie_dir(movie_tmp);
   return rc;
 }

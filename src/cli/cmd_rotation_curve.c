@@ -45,8 +45,8 @@ static void list(void) {
  * rounding of expA (a few eps) and far below any visible gap. */
 #define CLOSED_TOL 1e-12
 
-static int write_json(const char *path, const fk_curve_options *o, const fk_rotcurve *r,
-                      int closed, int lift_defined, double max_norm, const fk_outset *out) {
+static int write_json(const char *path, const curve_options *o, const fk_rotcurve *r,
+                      int closed, int lift_defined, double max_norm, const outset *out) {
   FILE *f = fopen(path, "w");
   if (!f) {
     message_error("cannot create '%s': %s", path, strerror(errno));
@@ -72,30 +72,30 @@ static int write_json(const char *path, const fk_curve_options *o, const fk_rotc
   return 0;
 }
 
-int fk_cmd_rotation_curve(int argc, char **argv) {
+int cmd_rotation_curve(int argc, char **argv) {
   for (int i = 1; i < argc; i++) {
     if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
       fputs(help, stdout);
-      fputs(fk_curve_options_help, stdout);
-      fputs(fk_output_options_help, stdout);
+      fputs(curve_options_help, stdout);
+      fputs(output_options_help, stdout);
       fputs(help_tail, stdout);
-      return FK_EXIT_OK;
+      return CLI_EXIT_OK;
     }
     if (!strcmp(argv[i], "--list")) {
       list();
-      return FK_EXIT_OK;
+      return CLI_EXIT_OK;
     }
   }
-  fk_curve_options o;
-  if (fk_curve_options_init(&o, argc, argv, fk_rotation_catalog_find,
+  curve_options o;
+  if (curve_options_init(&o, argc, argv, fk_rotation_catalog_find,
                             "frenetkit rotation-curve --list", 0))
-    return FK_EXIT_USAGE;
+    return CLI_EXIT_USAGE;
   for (int i = 2; i < argc; i++) {
-    int shared = fk_curve_option(&o, argc, argv, &i);
-    if (shared < 0) return FK_EXIT_USAGE;
+    int shared = curve_option(&o, argc, argv, &i);
+    if (shared < 0) return CLI_EXIT_USAGE;
     if (shared == 0) {
       message_error("unknown option '%s' (try 'frenetkit rotation-curve --help')", argv[i]);
-      return FK_EXIT_USAGE;
+      return CLI_EXIT_USAGE;
     }
   }
   double max_norm;
@@ -106,31 +106,31 @@ int fk_cmd_rotation_curve(int argc, char **argv) {
     else
       message_error("%s is not finite with these parameters on [%.17g, %.17g]", o.curve->name,
                    o.t0, o.t1);
-    return FK_EXIT_USAGE;
+    return CLI_EXIT_USAGE;
   }
   fk_rotcurve r;
   fk_status st = fk_rotcurve_sample(o.curve->alpha, o.params, o.t0, o.t1, o.n, &r);
   if (st != FK_OK) {
     message_error("%s: %s", o.curve->name, fk_status_str(st));
-    return FK_EXIT_FAILURE;
+    return CLI_EXIT_FAILURE;
   }
   const int closed = fk_rotcurve_closed(&r, CLOSED_TOL);
   /* The lift follows gamma only while consecutive samples turn by less
    * than pi/2; beyond that its class says nothing. */
   const int lift_defined = r.max_step_angle < 0.5 * FK_PI;
-  fk_outset out = {0};
-  char name[FK_PATH_MAX];
+  outset out = {0};
+  char name[OUT_PATH_MAX];
   const char *json_tmp;
-  int rc = FK_EXIT_FAILURE;
-  if (fk_outset_prepare_dir(o.out.dir) ||
-      fk_write_rotation_files(&out, o.out.dir, o.out.name, r.q, r.t, r.n, o.out.compression))
+  int rc = CLI_EXIT_FAILURE;
+  if (outset_prepare_dir(o.out.dir) ||
+      write_rotation_files(&out, o.out.dir, o.out.name, r.q, r.t, r.n, o.out.compression))
     goto done;
   snprintf(name, sizeof name, "%s_rotation.json", o.out.name);
-  if (!(json_tmp = fk_outset_add(&out, o.out.dir, name)) ||
+  if (!(json_tmp = outset_add(&out, o.out.dir, name)) ||
       write_json(json_tmp, &o, &r, closed, lift_defined, max_norm, &out))
     goto done;
   const int nfiles = out.n;
-  if (fk_outset_commit(&out)) goto done;
+  if (outset_commit(&out)) goto done;
   printf("%s on [%.17g, %.17g]: %zu samples, max |alpha| %.6g\n", o.curve->name, o.t0, o.t1,
          r.n, max_norm);
   if (closed && !lift_defined)
@@ -143,9 +143,9 @@ int fk_cmd_rotation_curve(int argc, char **argv) {
   else
     printf("  not closed: gamma(t1) != gamma(t0)\n");
   for (int i = 0; i < nfiles; i++) printf("  wrote %s\n", out.final_path[i]);
-  rc = FK_EXIT_OK;
+  rc = CLI_EXIT_OK;
 done:
-  fk_outset_abort(&out);
+  outset_abort(&out);
   fk_rotcurve_free(&r);
   return rc;
 }

@@ -39,43 +39,43 @@ static int parse_grid(const char *s, size_t *nu, size_t *nv) {
   }
   memcpy(first, s, len);
   first[len] = '\0';
-  return fk_parse_size("-n", first, 2, 4000, nu) || fk_parse_size("-n", comma + 1, 2, 4000, nv);
+  return parse_size("-n", first, 2, 4000, nu) || parse_size("-n", comma + 1, 2, 4000, nv);
 }
 
-int fk_cmd_surface(int argc, char **argv) {
+int cmd_surface(int argc, char **argv) {
   const char *named = NULL, *rot = NULL, *curve = NULL;
   size_t nu = 200, nv = 200;
-  fk_output_options o;
-  fk_output_options_init(&o, NULL); /* name: the surface's label */
+  output_options o;
+  output_options_init(&o, NULL); /* name: the surface's label */
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *v;
-    int used = fk_output_option(&o, argc, argv, &i);
-    if (used < 0) return FK_EXIT_USAGE;
+    int used = output_option(&o, argc, argv, &i);
+    if (used < 0) return CLI_EXIT_USAGE;
     if (used) continue;
     if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
       fputs(help, stdout);
-      return FK_EXIT_OK;
+      return CLI_EXIT_OK;
     } else if (!strcmp(a, "--list")) {
       for (int k = 0; k < fk_surface_name_count(); k++) puts(fk_surface_name_at(k));
-      return FK_EXIT_OK;
+      return CLI_EXIT_OK;
     } else if (!strcmp(a, "-n")) {
-      if (!(v = fk_option_value(argc, argv, &i)) || parse_grid(v, &nu, &nv)) return FK_EXIT_USAGE;
+      if (!(v = option_value(argc, argv, &i)) || parse_grid(v, &nu, &nv)) return CLI_EXIT_USAGE;
     } else if (!strcmp(a, "--rotation") || !strcmp(a, "--curve")) {
-      if (!(v = fk_option_value(argc, argv, &i))) return FK_EXIT_USAGE;
+      if (!(v = option_value(argc, argv, &i))) return CLI_EXIT_USAGE;
       *(!strcmp(a, "--rotation") ? &rot : &curve) = v;
     } else if (a[0] == '-') {
       message_error("unknown option '%s' (try 'frenetkit surface --help')", a);
-      return FK_EXIT_USAGE;
+      return CLI_EXIT_USAGE;
     } else if (!named) {
       named = a;
     } else {
       message_error("more than one surface named ('%s' and '%s')", named, a);
-      return FK_EXIT_USAGE;
+      return CLI_EXIT_USAGE;
     }
   }
   if (!named == !(rot && curve) || (!!rot != !!curve)) {
     message_error("name a surface, or give both --rotation and --curve (try --help)");
-    return FK_EXIT_USAGE;
+    return CLI_EXIT_USAGE;
   }
   fk_surface s;
   char label[256];
@@ -84,14 +84,14 @@ int fk_cmd_surface(int argc, char **argv) {
     st = (fk_status)fk_surface_named(named, &s, nu, nv);
     if (st == FK_EINVAL) {
       message_error("unknown surface '%s' (see 'frenetkit surface --list')", named);
-      return FK_EXIT_USAGE;
+      return CLI_EXIT_USAGE;
     }
     snprintf(label, sizeof label, "%s", named);
   } else {
     const fk_curve *g = fk_rotation_catalog_find(rot), *b = fk_catalog_find(curve);
     if (!g || !b) {
       message_error("unknown %s '%s'", g ? "curve" : "rotation curve", g ? curve : rot);
-      return FK_EXIT_USAGE;
+      return CLI_EXIT_USAGE;
     }
     double gp[FK_CURVE_MAX_PARAMS], bp[FK_CURVE_MAX_PARAMS];
     fk_curve_default_params(g, gp);
@@ -101,23 +101,23 @@ int fk_cmd_surface(int argc, char **argv) {
   }
   if (st != FK_OK) {
     message_error("%s: %s", label, fk_status_str(st));
-    return FK_EXIT_FAILURE;
+    return CLI_EXIT_FAILURE;
   }
-  fk_outset out = {0};
-  char file[FK_PATH_MAX], err[FK_PATH_MAX + 256];
+  outset out = {0};
+  char file[OUT_PATH_MAX], err[OUT_PATH_MAX + 256];
   snprintf(file, sizeof file, "%s_surface.vtp", o.name ? o.name : label);
   const char *tmp;
-  int rc = FK_EXIT_FAILURE;
-  if (fk_outset_prepare_dir(o.dir) || !(tmp = fk_outset_add(&out, o.dir, file))) goto done;
+  int rc = CLI_EXIT_FAILURE;
+  if (outset_prepare_dir(o.dir) || !(tmp = outset_add(&out, o.dir, file))) goto done;
   if (fk_surface_write(&s, tmp, o.compression, err, sizeof err) != FK_VTK_OK) {
-    fk_outset_error(&out, err);
+    outset_error(&out, err);
     goto done;
   }
-  if (fk_outset_commit(&out)) goto done;
+  if (outset_commit(&out)) goto done;
   printf("%s: %zu x %zu samples\n  wrote %s/%s\n", label, nu, nv, o.dir, file);
-  rc = FK_EXIT_OK;
+  rc = CLI_EXIT_OK;
 done:
-  fk_outset_abort(&out);
+  outset_abort(&out);
   fk_surface_free(&s);
   return rc;
 }

@@ -105,9 +105,9 @@ typedef struct options {
   int closed;      /* 1 --closed, -1 --open, 0 (default) closed if the ends repeat */
   double origin[3];
   long half_window; /* --smooth (sample_diff.h); the order is a.order */
-  fk_output_options out;
-  fk_analysis_options a;
-  fk_rider_cli rider;
+  output_options out;
+  analysis_options a;
+  rider_cli rider;
   char base[256];
 } options;
 
@@ -115,18 +115,18 @@ typedef struct options {
  * begun (the analysis points into itself). */
 typedef struct track_curve {
   const options *o;
-  const fk_track_input *in;
+  const track_input *in;
   size_t index;
   fk_track_table tab;
   fk_track_fixes fixes;
   fk_track_fit fit;      /* the parameter fitted on (track_fit.h) */
   char name[300];        /* the output base */
   char what[400];        /* track_input's description; "" for a table */
-  char label[FK_PATH_MAX + 64]; /* messages: FILE, or FILE:LINE: segment K of N */
-  fk_output_options out;
-  fk_analysis a;
+  char label[OUT_PATH_MAX + 64]; /* messages: FILE, or FILE:LINE: segment K of N */
+  output_options out;
+  analysis a;
   fk_curve curve;
-  fk_rider_cli rider;
+  rider_cli rider;
   fk_sample_info info;
   fk_sample_opts smooth; /* the options' window and order, the curve's rounding */
   fk_vec3 quantum;       /* the printed quantum of the coordinates as read */
@@ -152,7 +152,7 @@ static int parse_smooth(const char *v, long *half_window) {
   size_t k;
   if (!strcmp(v, "auto")) *half_window = FK_SAMPLE_WINDOW_AUTO;
   else if (!strcmp(v, "none")) *half_window = FK_SAMPLE_WINDOW_NONE;
-  else if (!fk_parse_size("--smooth", v, 1, 1000000, &k)) *half_window = (long)k;
+  else if (!parse_size("--smooth", v, 1, 1000000, &k)) *half_window = (long)k;
   else return -1;
   return 0;
 }
@@ -164,20 +164,20 @@ static int parse_options(int argc, char **argv, options *o) {
   }
   o->path = argv[1];
   base_name(o->path, o->base, sizeof o->base);
-  fk_output_options_init(&o->out, o->base);
-  fk_analysis_options_init(&o->a, FK_SAMPLE_ORDER_AUTO);
-  fk_rider_cli_init(&o->rider);
+  output_options_init(&o->out, o->base);
+  analysis_options_init(&o->a, FK_SAMPLE_ORDER_AUTO);
+  rider_cli_init(&o->rider);
   o->half_window = FK_SAMPLE_WINDOW_AUTO;
   for (int i = 2; i < argc; i++) {
     const char *a = argv[i], *v;
     if (!strcmp(a, "--order")) o->order_given = 1;
-    int used = fk_output_option(&o->out, argc, argv, &i);
-    if (!used) used = fk_analysis_option(&o->a, argc, argv, &i);
-    if (!used) used = fk_rider_option(&o->rider, argc, argv, &i);
+    int used = output_option(&o->out, argc, argv, &i);
+    if (!used) used = analysis_option(&o->a, argc, argv, &i);
+    if (!used) used = rider_option(&o->rider, argc, argv, &i);
     if (used < 0) return -1;
     if (used) continue;
     if (!strcmp(a, "--format")) {
-      if (!(v = fk_option_value(argc, argv, &i))) return -1;
+      if (!(v = option_value(argc, argv, &i))) return -1;
       /* gpx is the CLI's: track_table.h reads tables only (track_input.h). */
       o->gpx = !strcmp(v, "gpx");
       if (o->gpx) o->format = FK_TRACK_AUTO;
@@ -186,7 +186,7 @@ static int parse_options(int argc, char **argv, options *o) {
         return -1;
       }
     } else if (!strcmp(a, "--origin")) {
-      if (!(v = fk_option_value(argc, argv, &i)) || fk_cli_parse_list(a, v, o->origin, 3))
+      if (!(v = option_value(argc, argv, &i)) || cli_parse_list(a, v, o->origin, 3))
         return -1;
       if (!(fabs(o->origin[0]) <= 90)) {
         message_error("--origin '%s': latitude %g is outside [-90, 90]", v, o->origin[0]);
@@ -194,7 +194,7 @@ static int parse_options(int argc, char **argv, options *o) {
       }
       o->have_origin = 1;
     } else if (!strcmp(a, "--parameter")) {
-      if (!(v = fk_option_value(argc, argv, &i))) return -1;
+      if (!(v = option_value(argc, argv, &i))) return -1;
       if (fk_track_parameter_parse(v, &o->parameter)) {
         message_error("--parameter '%s' is not one of auto, time, arclength", v);
         return -1;
@@ -207,7 +207,7 @@ static int parse_options(int argc, char **argv, options *o) {
       }
       o->closed = want;
     } else if (!strcmp(a, "--smooth")) {
-      if (!(v = fk_option_value(argc, argv, &i)) || parse_smooth(v, &o->half_window)) {
+      if (!(v = option_value(argc, argv, &i)) || parse_smooth(v, &o->half_window)) {
         if (v) message_error("--smooth '%s' is not auto, none or a number of samples", v);
         return -1;
       }
@@ -217,7 +217,7 @@ static int parse_options(int argc, char **argv, options *o) {
     }
   }
   /* what needs --speed whatever the table; the rest once it is read */
-  return fk_rider_options_check(&o->rider, 1);
+  return rider_options_check(&o->rider, 1);
 }
 
 /* A time stamp at or above this (1973-03-03) is taken as a date-time,
@@ -388,7 +388,7 @@ static int fit_error(const track_curve *c, fk_status st, size_t min_points) {
   else if (st == FK_ENONFINITE && i < n)
     message_error("%s:%ld: not finite", path, c->tab.line[i]);
   else
-    fk_analysis_status_error(st, c->label, 0, n);
+    analysis_status_error(st, c->label, 0, n);
   return -1;
 }
 
@@ -467,7 +467,7 @@ static void track_json(FILE *f, const void *ctx) {
     json_vec(f, (fk_vec3){c->origin[0], c->origin[1], c->origin[2]});
   }
   if (c->in->gpx) {
-    const fk_track_piece *p = &c->in->piece[c->index];
+    const track_piece *p = &c->in->piece[c->index];
     fprintf(f, ", \"gpx\": {\"version\": \"%s\", \"segment\": %zu, \"segments\": %zu, "
                "\"kind\": \"%s\", \"track\": %zu, \"trkseg\": ",
             c->in->gpx_version == 11 ? "1.1" : c->in->gpx_version == 10 ? "1.0" : "",
@@ -611,7 +611,7 @@ static void track_summary(FILE *f, const void *ctx) {
 /* Frames, report sections and arrays of one curve (not yet written). */
 static int analyse(track_curve *c, const fk_geo_enu *enu, size_t min_points) {
   const int timed = c->fixes.parameter == FK_TRACK_PARAMETER_TIME;
-  if (fk_analysis_begin(&c->a, c->tab.n) || fit(c, min_points)) return -1;
+  if (analysis_begin(&c->a, c->tab.n) || fit(c, min_points)) return -1;
   /* a closed track's frames close (its last sample repeats the first):
    * periodic, so the report gives the closure */
   c->curve = (fk_curve){.name = c->name, .summary = c->o->path,
@@ -625,37 +625,37 @@ static int analyse(track_curve *c, const fk_geo_enu *enu, size_t min_points) {
    * their digits, where the fitted tangent carries the fit's bias */
   c->rider.opts.front = c->tab.front;
   c->rider.opts.front_error = FK_NL2_FRONT_ERROR;
-  if (fk_report_add_section(&c->a.report, (fk_report_section){track_json, track_summary, c}) ||
-      fk_analysis_add_rmf(&c->a) ||
-      (fk_rider_wanted(&c->rider, timed) &&
-       fk_add_rider_arrays(&c->a, &c->rider, timed, c->tab.up)) ||
-      (enu && fk_add_attitude_arrays(&c->a, c->rider.up, c->rider.left, fk_attitude_axes_enu,
+  if (report_add_section(&c->a.report, (report_section){track_json, track_summary, c}) ||
+      analysis_add_rmf(&c->a) ||
+      (rider_wanted(&c->rider, timed) &&
+       add_rider_arrays(&c->a, &c->rider, timed, c->tab.up)) ||
+      (enu && add_attitude_arrays(&c->a, c->rider.up, c->rider.left, attitude_axes_enu,
                                      enu)))
     return -1;
   return 0;
 }
 
-int fk_cmd_track(int argc, char **argv) {
-  if (fk_cli_wants_help(argc, argv)) {
+int cmd_track(int argc, char **argv) {
+  if (cli_wants_help(argc, argv)) {
     fputs(help_head, stdout);
-    fputs(fk_output_options_help, stdout);
-    fputs(fk_analysis_options_help, stdout);
-    fputs(fk_rider_options_help, stdout);
+    fputs(output_options_help, stdout);
+    fputs(analysis_options_help, stdout);
+    fputs(rider_options_help, stdout);
     fputs(help_tail, stdout);
-    return FK_EXIT_OK;
+    return CLI_EXIT_OK;
   }
   options o = {0};
-  if (parse_options(argc, argv, &o)) return FK_EXIT_USAGE;
+  if (parse_options(argc, argv, &o)) return CLI_EXIT_USAGE;
 
-  int rc = FK_EXIT_FAILURE;
-  fk_track_input in = {0};
+  int rc = CLI_EXIT_FAILURE;
+  track_input in = {0};
   track_curve *cs = NULL;
   size_t nc = 0;
   fk_geo_enu *enu = NULL;
   double origin[3] = {0, 0, 0};
   size_t min_points = fk_sample_min_points(&(fk_sample_opts){.order = o.a.order,
                                                               .half_window = o.half_window});
-  if (fk_track_input_read(o.path, o.gpx, o.format, min_points, &in)) goto done;
+  if (track_input_read(o.path, o.gpx, o.format, min_points, &in)) goto done;
   if (!(cs = calloc(in.n, sizeof *cs))) {
     message_error("out of memory");
     goto done;
@@ -669,7 +669,7 @@ int fk_cmd_track(int argc, char **argv) {
     c->index = nc;
     c->tab = in.piece[nc].tab; /* taken over */
     memset(&in.piece[nc].tab, 0, sizeof in.piece[nc].tab);
-    fk_track_piece_describe(&in, nc, c->what, sizeof c->what);
+    track_piece_describe(&in, nc, c->what, sizeof c->what);
     if (nc == 0) snprintf(c->name, sizeof c->name, "%s", o.out.name);
     else snprintf(c->name, sizeof c->name, "%s_%zu", o.out.name, nc + 1);
     c->out = o.out;
@@ -702,7 +702,7 @@ int fk_cmd_track(int argc, char **argv) {
     if ((enu && to_enu(o.path, enu, &c->tab)) ||
         fk_track_fixes_merge_zero_chords(&c->tab, &c->fixes) != FK_OK ||
         close_track(c, min_points) || enough(c, min_points) ||
-        fk_rider_options_check(&o.rider, c->fixes.parameter == FK_TRACK_PARAMETER_TIME))
+        rider_options_check(&o.rider, c->fixes.parameter == FK_TRACK_PARAMETER_TIME))
       goto done;
     c->rider = o.rider; /* each curve its own rider (it outlives the report) */
   }
@@ -711,15 +711,15 @@ int fk_cmd_track(int argc, char **argv) {
   /* Each curve's set is all or nothing (outset.h); a write that fails
    * after an earlier curve was written leaves that one, named on stdout. */
   for (size_t k = 0; k < nc; k++)
-    if (fk_analysis_write(&cs[k].a, &cs[k].out, &o.a)) goto done;
-  rc = FK_EXIT_OK;
+    if (analysis_write(&cs[k].a, &cs[k].out, &o.a)) goto done;
+  rc = CLI_EXIT_OK;
 done:
   for (size_t k = 0; k < nc; k++) {
-    fk_analysis_free(&cs[k].a);
+    analysis_free(&cs[k].a);
     fk_track_table_free(&cs[k].tab);
   }
   free(cs);
   fk_geo_enu_free(enu);
-  fk_track_input_free(&in);
+  track_input_free(&in);
   return rc;
 }

@@ -40,8 +40,8 @@ static const char help[] =
 
 typedef struct options {
   int json, list;
-  const fk_vcheck *only;
-  fk_vctx ctx;
+  const vcheck *only;
+  vctx ctx;
 } options;
 
 static int parse_options(int argc, char **argv, options *o) {
@@ -59,19 +59,19 @@ static int parse_options(int argc, char **argv, options *o) {
     } else if (!strcmp(a, "--list")) {
       o->list = 1;
     } else if (!strcmp(a, "--only")) {
-      if (!(s = fk_option_value(argc, argv, &i))) return -1;
-      if (!(o->only = fk_verify_find(s))) {
+      if (!(s = option_value(argc, argv, &i))) return -1;
+      if (!(o->only = verify_find(s))) {
         message_error("--only '%s' is not a claim id (try 'frenetkit verify --list')", s);
         return -1;
       }
     } else if (!strcmp(a, "--seed")) {
-      if (!(s = fk_option_value(argc, argv, &i)) ||
-          fk_parse_size(a, s, 0, (size_t)-1, &v))
+      if (!(s = option_value(argc, argv, &i)) ||
+          parse_size(a, s, 0, (size_t)-1, &v))
         return -1;
       o->ctx.seed = (uint64_t)v;
     } else if (!strcmp(a, "--trials")) {
-      if (!(s = fk_option_value(argc, argv, &i)) ||
-          fk_parse_size(a, s, 1, MAX_TRIALS, &o->ctx.trials))
+      if (!(s = option_value(argc, argv, &i)) ||
+          parse_size(a, s, 1, MAX_TRIALS, &o->ctx.trials))
         return -1;
     } else {
       message_error("unknown option '%s' (try 'frenetkit verify --help')", a);
@@ -84,14 +84,14 @@ static int parse_options(int argc, char **argv, options *o) {
 /* The library's bar, where the check reports one: honest (no sample's true
  * error above it) and informative (no larger than the accuracy the method
  * documents); NaN fails. */
-static int bar_passes(const fk_vresult *r) {
+static int bar_passes(const vresult *r) {
   return !r->has_bar || (r->bar_ratio <= 1.0 && r->bar <= r->bar_limit);
 }
 
-static int passes(const fk_vresult *r) {
+static int passes(const vresult *r) {
   if (r->error || isnan(r->value) || isnan(r->tolerance)) return 0;
   if (!bar_passes(r)) return 0;
-  return r->rel == FK_VREL_GE ? r->value >= r->tolerance : r->value <= r->tolerance;
+  return r->rel == VREL_GE ? r->value >= r->tolerance : r->value <= r->tolerance;
 }
 
 static void json_string(FILE *f, const char *s) {
@@ -110,14 +110,14 @@ static void json_number(FILE *f, double x) {
   else fputs("null", f);
 }
 
-static void print_json_row(FILE *f, const fk_vcheck *c, const fk_vresult *r,
-                           const fk_vctx *ctx, const fk_vstream *drawn, int first) {
+static void print_json_row(FILE *f, const vcheck *c, const vresult *r,
+                           const vctx *ctx, const vstream *drawn, int first) {
   fputs(first ? "[\n  {" : ",\n  {", f);
   fputs("\"id\": ", f); json_string(f, c->id);
   fputs(", \"claim\": ", f); json_string(f, c->claim);
   fputs(", \"value\": ", f); json_number(f, r->value);
   fputs(", \"tolerance\": ", f); json_number(f, r->tolerance);
-  fprintf(f, ", \"relation\": \"%s\"", r->rel == FK_VREL_GE ? ">=" : "<=");
+  fprintf(f, ", \"relation\": \"%s\"", r->rel == VREL_GE ? ">=" : "<=");
   fprintf(f, ", \"pass\": %s", passes(r) ? "true" : "false");
   fputs(", \"justification\": ", f); json_string(f, r->justification);
   fputs(", \"note\": ", f); json_string(f, r->note);
@@ -138,9 +138,9 @@ static void print_json_row(FILE *f, const fk_vcheck *c, const fk_vresult *r,
   fputc('}', f);
 }
 
-static void print_table_row(FILE *f, const fk_vcheck *c, const fk_vresult *r) {
+static void print_table_row(FILE *f, const vcheck *c, const vresult *r) {
   fprintf(f, "%-22s %-58s %10.3g  %s %-9.3g %s\n", c->id, c->claim, r->value,
-          r->rel == FK_VREL_GE ? ">=" : "<=", r->tolerance, passes(r) ? "PASS" : "FAIL");
+          r->rel == VREL_GE ? ">=" : "<=", r->tolerance, passes(r) ? "PASS" : "FAIL");
   fprintf(f, "%-22s tolerance: %s\n", "", r->justification);
   if (r->has_bar)
     fprintf(f, "%-22s bar: the library's own error bar %.3g (informative if <= %.3g); "
@@ -149,18 +149,18 @@ static void print_table_row(FILE *f, const fk_vcheck *c, const fk_vresult *r) {
   if (r->note[0]) fprintf(f, "%-22s note: %s\n", "", r->note);
 }
 
-int fk_cmd_verify(int argc, char **argv) {
+int cmd_verify(int argc, char **argv) {
   options o;
   size_t i, n, failed = 0, ran = 0;
   if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
     fputs(help, stdout);
-    return FK_EXIT_OK;
+    return CLI_EXIT_OK;
   }
-  if (parse_options(argc, argv, &o)) return FK_EXIT_USAGE;
-  n = fk_verify_count();
+  if (parse_options(argc, argv, &o)) return CLI_EXIT_USAGE;
+  n = verify_count();
   if (o.list) {
-    for (i = 0; i < n; i++) printf("%-22s %s\n", fk_verify_at(i)->id, fk_verify_at(i)->claim);
-    return FK_EXIT_OK;
+    for (i = 0; i < n; i++) printf("%-22s %s\n", verify_at(i)->id, verify_at(i)->claim);
+    return CLI_EXIT_OK;
   }
   if (!o.json) {
     printf("frenetkit verify: chapter 23, seed %llu (--seed), %zu trials per "
@@ -169,14 +169,14 @@ int fk_cmd_verify(int argc, char **argv) {
     printf("%-22s %-58s %10s  %-12s %s\n", "ID", "CLAIM", "VALUE", "TOLERANCE", "RESULT");
   }
   for (i = 0; i < n; i++) {
-    const fk_vcheck *c = fk_verify_at(i);
-    fk_vresult r;
-    fk_vstream drawn; /* what this check drew from its random stream */
+    const vcheck *c = verify_at(i);
+    vresult r;
+    vstream drawn; /* what this check drew from its random stream */
     if (o.only && c != o.only) continue;
     memset(&r, 0, sizeof r);
     r.value = NAN;
     r.tolerance = NAN;
-    fk_vstream_reset(&drawn);
+    vstream_reset(&drawn);
     o.ctx.stream = &drawn;
     c->run(&o.ctx, &r);
     o.ctx.stream = NULL;
@@ -187,5 +187,5 @@ int fk_cmd_verify(int argc, char **argv) {
   }
   if (o.json) fputs(ran ? "\n]\n" : "[]\n", stdout);
   else printf("\n%zu claims: %zu pass, %zu fail\n", ran, ran - failed, failed);
-  return failed ? FK_EXIT_FAILURE : FK_EXIT_OK;
+  return failed ? CLI_EXIT_FAILURE : CLI_EXIT_OK;
 }

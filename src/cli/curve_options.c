@@ -5,7 +5,7 @@
 #include "args.h"
 #include "frenetkit/frames.h"
 
-const char fk_curve_options_help[] =
+const char curve_options_help[] =
     "  -p NAME=VALUE     set a curve parameter (repeatable; with expr: define one)\n"
     "  --range T0:T1     parameter range (default: the curve's)\n"
     "  -n SAMPLES        number of samples, 2..10000000 (default 1000)\n";
@@ -15,18 +15,18 @@ static int ends_with(const char *s, const char *tail) {
   return n >= m && !strcmp(s + n - m, tail);
 }
 
-static void set_defaults(fk_curve_options *o) {
+static void set_defaults(curve_options *o) {
   fk_curve_default_params(o->curve, o->params);
   o->t0 = o->curve->t0;
   o->t1 = o->curve->t1;
 }
 
-int fk_curve_options_init(fk_curve_options *o, int argc, char **argv,
+int curve_options_init(curve_options *o, int argc, char **argv,
                           const fk_curve *(*find)(const char *), const char *list_hint,
                           int allow_formulas) {
   memset(o, 0, sizeof *o);
   o->n = 1000;
-  fk_output_options_init(&o->out, NULL);
+  output_options_init(&o->out, NULL);
   if (argc < 2 || argv[1][0] == '-') {
     message_error("no curve given: the first argument names it (try 'frenetkit %s --help')",
                  argv[0]);
@@ -64,7 +64,7 @@ int fk_curve_options_init(fk_curve_options *o, int argc, char **argv,
   return 0;
 }
 
-int fk_curve_options_finish(fk_curve_options *o) {
+int curve_options_finish(curve_options *o) {
   if (!o->expr) return 0;
   if (o->expr_mode) {
     static const char *const axis[3] = {"--x", "--y", "--z"};
@@ -94,12 +94,12 @@ int fk_curve_options_finish(fk_curve_options *o) {
   return 0;
 }
 
-void fk_curve_options_free(fk_curve_options *o) {
+void curve_options_free(curve_options *o) {
   fk_expr_curve_free(o->expr);
   o->expr = NULL;
 }
 
-static int parse_param(fk_curve_options *o, const char *s) {
+static int parse_param(curve_options *o, const char *s) {
   const char *eq = strchr(s, '=');
   char name[64];
   size_t len = eq ? (size_t)(eq - s) : 0;
@@ -111,7 +111,7 @@ static int parse_param(fk_curve_options *o, const char *s) {
   name[len] = '\0';
   if (o->expr_mode) { /* formulas: -p declares the parameter */
     double v;
-    if (fk_parse_double(s, eq + 1, &v)) return -1;
+    if (parse_double(s, eq + 1, &v)) return -1;
     if (fk_expr_curve_define(o->expr, name, v, NULL) != FK_OK) {
       message_error("-p '%s': %s", s, fk_expr_curve_error(o->expr));
       return -1;
@@ -123,24 +123,24 @@ static int parse_param(fk_curve_options *o, const char *s) {
     message_error("curve '%s' has no parameter '%s'", o->curve->name, name);
     return -1;
   }
-  return fk_parse_double(s, eq + 1, &o->params[k]);
+  return parse_double(s, eq + 1, &o->params[k]);
 }
 
-int fk_curve_option(fk_curve_options *o, int argc, char **argv, int *i) {
+int curve_option(curve_options *o, int argc, char **argv, int *i) {
   const char *a = argv[*i], *v;
   if (!strcmp(a, "-p")) {
-    return (v = fk_option_value(argc, argv, i)) && !parse_param(o, v) ? 1 : -1;
+    return (v = option_value(argc, argv, i)) && !parse_param(o, v) ? 1 : -1;
   } else if (!strcmp(a, "--range")) {
     o->range_given = 1;
-    return (v = fk_option_value(argc, argv, i)) && !fk_parse_range(a, v, &o->t0, &o->t1) ? 1 : -1;
+    return (v = option_value(argc, argv, i)) && !parse_range(a, v, &o->t0, &o->t1) ? 1 : -1;
   } else if (o->expr_mode && (!strcmp(a, "--x") || !strcmp(a, "--y") || !strcmp(a, "--z"))) {
-    if (!(v = fk_option_value(argc, argv, i))) return -1;
+    if (!(v = option_value(argc, argv, i))) return -1;
     o->formula[a[2] - 'x'] = v;
     return 1;
   } else if (!strcmp(a, "-n")) {
-    return (v = fk_option_value(argc, argv, i)) &&
-                   !fk_parse_size(a, v, 2, FK_FRAMES_MAX_SAMPLES, &o->n)
+    return (v = option_value(argc, argv, i)) &&
+                   !parse_size(a, v, 2, FK_FRAMES_MAX_SAMPLES, &o->n)
                ? 1 : -1;
   }
-  return fk_output_option(&o->out, argc, argv, i);
+  return output_option(&o->out, argc, argv, i);
 }

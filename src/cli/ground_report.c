@@ -23,8 +23,8 @@
 #define DEC_GRADE 2
 #define DEC_RADIUS 1
 
-int fk_ground_report_compute(const struct fk_rider_cli *r, fk_ground_report *g) {
-  *g = (fk_ground_report){.r = r};
+int ground_report_compute(const struct rider_cli *r, ground_report *g) {
+  *g = (ground_report){.r = r};
   if (fk_ground_compute(r->frames, r->speed, &r->opts, r->sum.stall_sample, &g->g) != FK_OK) {
     message_error("out of memory for the ground report");
     return -1;
@@ -37,7 +37,7 @@ int fk_ground_report_compute(const struct fk_rider_cli *r, fk_ground_report *g) 
 /* Latitude and longitude of sample i's (fitted) point; NaN without an ENU
  * frame (not a geodetic track), for i out of range or if GeographicLib
  * refuses the point. */
-static void lat_lon(const struct fk_rider_cli *r, size_t i, double *lat, double *lon) {
+static void lat_lon(const struct rider_cli *r, size_t i, double *lat, double *lon) {
   *lat = *lon = NAN;
   if (!r->enu || i >= r->frames->n ||
       fk_geo_enu_reverse(r->enu, r->frames->point[i], lat, lon, NULL, NULL) != FK_OK)
@@ -45,7 +45,7 @@ static void lat_lon(const struct fk_rider_cli *r, size_t i, double *lat, double 
 }
 
 /* "sample": i, "t", "arclength", "lat", "lon" (null where there is none). */
-static void json_where(FILE *o, const struct fk_rider_cli *r, size_t i) {
+static void json_where(FILE *o, const struct rider_cli *r, size_t i) {
   const fk_frames *f = r->frames;
   double lat, lon;
   lat_lon(r, i, &lat, &lon);
@@ -59,7 +59,7 @@ static void json_where(FILE *o, const struct fk_rider_cli *r, size_t i) {
 
 /* " at t = 12.30 s, s = 456.7 m (47.376900, 8.541700)"; the time only
  * when the parameter is time, the position only on a geodetic track. */
-static void print_where(FILE *o, const struct fk_rider_cli *r, size_t i) {
+static void print_where(FILE *o, const struct rider_cli *r, size_t i) {
   const fk_frames *f = r->frames;
   double lat, lon;
   if (i >= f->n) return;
@@ -71,7 +71,7 @@ static void print_where(FILE *o, const struct fk_rider_cli *r, size_t i) {
 
 /* ---- values with bars -------------------------------------------------- */
 
-static void json_extreme(FILE *o, const char *key, fk_extreme x, const struct fk_rider_cli *r) {
+static void json_extreme(FILE *o, const char *key, fk_extreme x, const struct rider_cli *r) {
   fprintf(o, "\"%s\": {\"value\": ", key);
   json_num(o, x.value);
   fputs(", \"error\": ", o); json_num(o, x.error);
@@ -99,7 +99,7 @@ static largest largest_of(fk_extreme hi, fk_extreme lo) {
   return l;
 }
 
-static void json_largest(FILE *o, const char *key, largest l, const struct fk_rider_cli *r) {
+static void json_largest(FILE *o, const char *key, largest l, const struct rider_cli *r) {
   fprintf(o, "\"%s\": {\"value\": ", key);
   json_num(o, l.x.value);
   fputs(", \"error\": ", o); json_num(o, l.x.error);
@@ -132,7 +132,7 @@ typedef struct stop {
 
 /* The next stop at or after sample *from among the reached ones; 1 and *s,
  * with *from past it, or 0 if there is none. */
-static int next_stop(const fk_ground_report *g, size_t *from, stop *s) {
+static int next_stop(const ground_report *g, size_t *from, stop *s) {
   const fk_frames *f = g->r->frames;
   size_t i = *from;
   while (i < g->g.reached && fk_ground_has_tangent(f, i)) i++;
@@ -154,7 +154,7 @@ static int next_stop(const fk_ground_report *g, size_t *from, stop *s) {
   return 1;
 }
 
-static void json_stops(FILE *o, const fk_ground_report *g) {
+static void json_stops(FILE *o, const ground_report *g) {
   const fk_frames *f = g->r->frames;
   fputs("\"stops\": [", o);
   size_t from = 0;
@@ -182,9 +182,9 @@ static void json_stops(FILE *o, const fk_ground_report *g) {
 
 /* ---- the section ------------------------------------------------------- */
 
-void fk_ground_report_json(FILE *o, const void *ctx) {
-  const fk_ground_report *g = ctx;
-  const struct fk_rider_cli *r = g->r;
+void ground_report_json(FILE *o, const void *ctx) {
+  const ground_report *g = ctx;
+  const struct rider_cli *r = g->r;
   const fk_extreme k = g->g.curvature_max;
   const int have = isfinite(k.value);
   const double R = have ? 1 / k.value : NAN;
@@ -223,7 +223,7 @@ void fk_ground_report_json(FILE *o, const void *ctx) {
 }
 
 static void print_largest(FILE *o, const char *what, largest l, const char *pos,
-                          const char *neg, const struct fk_rider_cli *r) {
+                          const char *neg, const struct rider_cli *r) {
   const fk_frames *f = r->frames;
   fprintf(o, "  %-15s ", what);
   if (!isfinite(l.x.value)) {
@@ -251,7 +251,7 @@ static void print_largest(FILE *o, const char *what, largest l, const char *pos,
 /* The steepest climb (sgn = +1) or descent (-1); "none" where no bar
  * reaches that side of level. */
 static void print_grade(FILE *o, const char *what, fk_extreme x, double sgn,
-                        const struct fk_rider_cli *r) {
+                        const struct rider_cli *r) {
   fprintf(o, "%s ", what);
   if (!isfinite(x.value)) {
     fputs("(no verified sample)", o);
@@ -269,9 +269,9 @@ static void print_grade(FILE *o, const char *what, fk_extreme x, double sgn,
   }
 }
 
-void fk_ground_report_summary(FILE *o, const void *ctx) {
-  const fk_ground_report *g = ctx;
-  const struct fk_rider_cli *r = g->r;
+void ground_report_summary(FILE *o, const void *ctx) {
+  const ground_report *g = ctx;
+  const struct rider_cli *r = g->r;
   const fk_frames *f = r->frames;
   fputs("  speed           ", o);
   if (!g->g.moving) {

@@ -5,10 +5,10 @@
  * fk_extreme; rider.h, "Verdicts with bars").
  *
  * Index
- *   typedef struct fk_ground_report fk_ground_report;
- *   int  fk_ground_report_compute(const struct fk_rider_cli *r, fk_ground_report *g);
- *   void fk_ground_report_json(FILE *o, const void *ctx);
- *   void fk_ground_report_summary(FILE *o, const void *ctx);
+ *   typedef struct ground_report ground_report;
+ *   int  ground_report_compute(const struct rider_cli *r, ground_report *g);
+ *   void ground_report_json(FILE *o, const void *ctx);
+ *   void ground_report_summary(FILE *o, const void *ctx);
  *
  * Definitions: speed, grade, tightest radius and stops are frenetkit/
  * ground.h's (fk_ground_compute); further:
@@ -28,8 +28,8 @@
  *   positions (lat, lon, degrees): of the frames' (fitted) point, by
  *     fk_geo_enu_reverse, for a geodetic track only (else null); their
  *     accuracy is that of the fit (the track section's noise), no bar. */
-#ifndef FK_CLI_GROUND_REPORT_H
-#define FK_CLI_GROUND_REPORT_H
+#ifndef CLI_GROUND_REPORT_H
+#define CLI_GROUND_REPORT_H
 
 #include <stddef.h>
 #include <stdio.h>
@@ -37,19 +37,19 @@
 #include "frenetkit/checks.h"
 #include "frenetkit/ground.h"
 
-struct fk_rider_cli; /* rider_arrays.h */
+struct rider_cli; /* rider_arrays.h */
 
-typedef struct fk_ground_report {
-  const struct fk_rider_cli *r;
+typedef struct ground_report {
+  const struct rider_cli *r;
   fk_ground g; /* ground.h */
-} fk_ground_report;
+} ground_report;
 
-/* Fill g from r after fk_add_rider_arrays has computed the rider (r->frames,
+/* Fill g from r after add_rider_arrays has computed the rider (r->frames,
  * r->speed, r->g, r->g_error, r->sum, r->opts, r->enu); g keeps r, which
  * must outlive it. Returns 0, or -1 after a message (out of memory). */
-int fk_ground_report_compute(const struct fk_rider_cli *r, fk_ground_report *g);
+int ground_report_compute(const struct rider_cli *r, ground_report *g);
 
-/* The section "ground" (ctx: the fk_ground_report): JSON members
+/* The section "ground" (ctx: the ground_report): JSON members
  *   speed {max: {value, error, bound, could_exceed, where}, mean: {value,
  *     error}, moving_samples, has_bar}, grade_percent {max, min: as
  *     speed's max},
@@ -63,7 +63,7 @@ int fk_ground_report_compute(const struct fk_rider_cli *r, fk_ground_report *g);
  * and its error, are null. The summary: a line each for speed, grade,
  * tightest turn, lateral and longitudinal g, and the stops (the first 10;
  * all are in the JSON). */
-void fk_ground_report_json(FILE *o, const void *ctx);
-void fk_ground_report_summary(FILE *o, const void *ctx);
+void ground_report_json(FILE *o, const void *ctx);
+void ground_report_summary(FILE *o, const void *ctx);
 
 #endif

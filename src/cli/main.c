@@ -36,18 +36,18 @@ static const char usage[] =
     "exit status: 0 success, 1 failure, 2 usage error.\n";
 
 static const struct { const char *name; int (*run)(int, char **); } commands[] = {
-    {"list", fk_cmd_list},
-    {"analyze", fk_cmd_analyze},
-    {"rotation-curve", fk_cmd_rotation_curve},
-    {"surface", fk_cmd_surface},
-    {"euler", fk_cmd_euler},
-    {"quat", fk_cmd_quat},
-    {"verify", fk_cmd_verify},
-    {"track", fk_cmd_track},
-    {"geodesic", fk_cmd_geodesic},
-    {"rhumb", fk_cmd_rhumb},
-    {"aircraft", fk_cmd_aircraft},
-    {"render", fk_cmd_render},
+    {"list", cmd_list},
+    {"analyze", cmd_analyze},
+    {"rotation-curve", cmd_rotation_curve},
+    {"surface", cmd_surface},
+    {"euler", cmd_euler},
+    {"quat", cmd_quat},
+    {"verify", cmd_verify},
+    {"track", cmd_track},
+    {"geodesic", cmd_geodesic},
+    {"rhumb", cmd_rhumb},
+    {"aircraft", cmd_aircraft},
+    {"render", cmd_render},
 };
 
 /* The frames' threads (threads.h): FRENETKIT_THREADS if it is a number,
@@ -59,19 +59,19 @@ static int threads_wanted(void) {
 }
 
 int main(int argc, char **argv) {
-  message_hook(fk_progress_erase); /* a message gets a line of its own */
+  message_hook(progress_erase); /* a message gets a line of its own */
   fk_threads_set(threads_wanted());
   if (argc < 2) {
     fputs(usage, stderr);
-    return FK_EXIT_USAGE;
+    return CLI_EXIT_USAGE;
   }
   if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
     fputs(usage, stdout);
-    return FK_EXIT_OK;
+    return CLI_EXIT_OK;
   }
   if (!strcmp(argv[1], "--version")) {
     puts("frenetkit " FK_VERSION);
-    return FK_EXIT_OK;
+    return CLI_EXIT_OK;
   }
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
     if (!strcmp(argv[1], commands[i].name)) {
@@ -79,5 +79,5 @@ int main(int argc, char **argv) {
       return commands[i].run(argc - 1, argv + 1);
     }
   message_error("unknown command '%s' (try 'frenetkit --help')", argv[1]);
-  return FK_EXIT_USAGE;
+  return CLI_EXIT_USAGE;
 }

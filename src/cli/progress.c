@@ -16,20 +16,20 @@ static double now(void) {
 
 static int visible; /* a bar is on stderr's current line */
 
-void fk_progress_erase(void) {
+void progress_erase(void) {
   if (!visible) return;
   fputs("\r\033[K", stderr); /* back to the start, erase the line */
   fflush(stderr);
   visible = 0;
 }
 
-void fk_progress_init(fk_progress *p, size_t samples) {
-  p->on = samples >= FK_PROGRESS_MIN_SAMPLES && isatty(STDERR_FILENO);
+void progress_init(progress_line *p, size_t samples) {
+  p->on = samples >= PROGRESS_MIN_SAMPLES && isatty(STDERR_FILENO);
   p->stage = "";
   p->last_draw = 0;
 }
 
-static void draw(fk_progress *p, double fraction) {
+static void draw(progress_line *p, double fraction) {
   int full = (int)(fraction * BAR + 0.5);
   char bar[BAR + 1];
   for (int i = 0; i < BAR; i++) bar[i] = i < full ? '#' : '.';
@@ -39,8 +39,8 @@ static void draw(fk_progress *p, double fraction) {
   visible = 1;
 }
 
-void fk_progress_show(double fraction, void *progress) {
-  fk_progress *p = progress;
+void progress_show(double fraction, void *progress) {
+  progress_line *p = progress;
   if (!p->on) return;
   double t = now();
   if (t - p->last_draw < REDRAW_S) return;
@@ -48,14 +48,14 @@ void fk_progress_show(double fraction, void *progress) {
   draw(p, fraction < 0 ? 0 : fraction > 1 ? 1 : fraction);
 }
 
-void fk_progress_stage(fk_progress *p, const char *stage, double fraction) {
+void progress_stage(progress_line *p, const char *stage, double fraction) {
   if (!p->on) return;
   p->stage = stage;
   p->last_draw = now();
   draw(p, fraction);
 }
 
-void fk_progress_done(fk_progress *p) {
-  if (p->on) fk_progress_erase();
+void progress_done(progress_line *p) {
+  if (p->on) progress_erase();
   p->on = 0;
 }

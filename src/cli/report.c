@@ -48,16 +48,16 @@ static const char *step_mode_name(fk_step_mode m) {
                                : "per_sample";
 }
 
-int fk_report_add_section(fk_report *r, fk_report_section s) {
-  if (r->nsections == FK_REPORT_SECTIONS) {
-    message_error("internal: more than %d report sections", FK_REPORT_SECTIONS);
+int report_add_section(analysis_report *r, report_section s) {
+  if (r->nsections == REPORT_SECTIONS) {
+    message_error("internal: more than %d report sections", REPORT_SECTIONS);
     return -1;
   }
   r->sections[r->nsections++] = s;
   return 0;
 }
 
-int fk_report_write_json(const fk_report *r, const char *path) {
+int report_write_json(const analysis_report *r, const char *path) {
   FILE *o = fopen(path, "w");
   if (!o) {
     message_error("cannot create '%s': %s", path, strerror(errno));
@@ -101,7 +101,7 @@ int fk_report_write_json(const fk_report *r, const char *path) {
     fputs(",\n  \"rmf\": {\"holonomy\": ", o);
     json_num(o, r->rmf->holonomy); /* null where the tangent does not return */
     fprintf(o, "},\n  \"inflections\": {\"count\": %zu, \"list\": [", r->rmf->ninflections);
-    for (size_t k = 0; k < r->rmf->ninflections && k < FK_REPORT_INFLECTIONS; k++) {
+    for (size_t k = 0; k < r->rmf->ninflections && k < REPORT_INFLECTIONS; k++) {
       const fk_inflection *w = &r->rmf->inflections[k];
       fprintf(o, "%s{\"t\": ", k ? ", " : "");
       json_num(o, w->t);
@@ -117,7 +117,7 @@ int fk_report_write_json(const fk_report *r, const char *path) {
     fputs(",\n    \"B\": ", o);
     json_vec(o, (fk_vec3){L->m[0][2], L->m[1][2], L->m[2][2]});
     fputs(",\n    \"table\": [\n", o);
-    for (int i = 0; i < FK_LIMIT_ROWS; i++) {
+    for (int i = 0; i < LIMIT_ROWS; i++) {
       const fk_limit_row *w = &r->limits[i];
       fputs("      {\"t\": ", o); json_num(o, w->t);
       fputs(", \"dN\": ", o); json_num(o, w->dN);
@@ -126,7 +126,7 @@ int fk_report_write_json(const fk_report *r, const char *path) {
       fputs(", \"dB_error\": ", o); json_num(o, w->dB_error);
       fputs(", \"rate_N\": ", o); json_num(o, w->rate_N);
       fputs(", \"rate_B\": ", o); json_num(o, w->rate_B);
-      fprintf(o, "}%s\n", i + 1 < FK_LIMIT_ROWS ? "," : "");
+      fprintf(o, "}%s\n", i + 1 < LIMIT_ROWS ? "," : "");
     }
     fprintf(o, "    ],\n    \"closed_loop_lift_closed\": %s,\n    \"closed_loop_max_step\": ",
             r->loop_lift_closed < 0 ? "null" : r->loop_lift_closed ? "true" : "false");
@@ -203,7 +203,7 @@ static void print_range(FILE *out, const char *what, range g, const fk_frames *f
                                                                   ? g.hi.farthest : 0]);
 }
 
-void fk_report_print_summary(const fk_report *r, FILE *out) {
+void report_print_summary(const analysis_report *r, FILE *out) {
   const fk_frames *f = r->frames;
   fprintf(out, "%s on [%.17g, %.17g]: %zu samples, order %d, step %.3g (%s)\n",
           r->curve->name, r->t0, r->t1, f->n, f->order, f->step,
@@ -237,7 +237,7 @@ void fk_report_print_summary(const fk_report *r, FILE *out) {
   }
   if (r->has_limits) {
     fputs("  limits (23.45):      t        |N - N_inf|   rate   |B - B_inf|   rate\n", out);
-    for (int i = 0; i < FK_LIMIT_ROWS; i++) {
+    for (int i = 0; i < LIMIT_ROWS; i++) {
       const fk_limit_row *w = &r->limits[i];
       fprintf(out, "    %22.0f  %11.4e  ", w->t, w->dN);
       rate(out, w->rate_N);

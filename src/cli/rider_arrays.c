@@ -7,7 +7,7 @@
 #include "args.h"
 #include "rider_report.h"
 
-const char fk_rider_options_help[] =
+const char rider_options_help[] =
     "rider physics (metres, z up; g-forces in the rider's frame):\n"
     "  --speed V0        speed from energy, V0 m/s at the first sample (or on the lift)\n"
     "  --friction MU     rolling friction coefficient (default 0)\n"
@@ -25,19 +25,19 @@ const char fk_rider_options_help[] =
 
 static const char *const vehicle_names[] = {"auto", "coaster", "ground", "aircraft"};
 
-const char *fk_vehicle_name(fk_vehicle v) {
+const char *vehicle_name(vehicle_kind v) {
   return (unsigned)v < sizeof vehicle_names / sizeof *vehicle_names ? vehicle_names[v] : "?";
 }
 
-void fk_rider_cli_init(fk_rider_cli *r) {
+void rider_cli_init(rider_cli *r) {
   memset(r, 0, sizeof *r);
   r->opts = fk_rider_opts_default();
 }
 
 /* A finite value >= 0 for opt. */
 static int non_negative(const char *opt, int argc, char **argv, int *i, double *out) {
-  const char *v = fk_option_value(argc, argv, i);
-  if (!v || fk_parse_double(opt, v, out)) return -1;
+  const char *v = option_value(argc, argv, i);
+  if (!v || parse_double(opt, v, out)) return -1;
   if (*out < 0) {
     message_error("%s '%s' must not be negative", opt, v);
     return -1;
@@ -45,7 +45,7 @@ static int non_negative(const char *opt, int argc, char **argv, int *i, double *
   return 1;
 }
 
-int fk_rider_option(fk_rider_cli *r, int argc, char **argv, int *i) {
+int rider_option(rider_cli *r, int argc, char **argv, int *i) {
   const char *a = argv[*i], *v;
   if (!strcmp(a, "--speed")) {
     r->energy = 1;
@@ -58,14 +58,14 @@ int fk_rider_option(fk_rider_cli *r, int argc, char **argv, int *i) {
     return 1;
   }
   if (!strcmp(a, "--heartline")) {
-    return (v = fk_option_value(argc, argv, i)) && !fk_parse_double(a, v, &r->opts.heartline)
+    return (v = option_value(argc, argv, i)) && !parse_double(a, v, &r->opts.heartline)
                ? 1 : -1;
   }
   if (!strcmp(a, "--vehicle")) {
-    if (!(v = fk_option_value(argc, argv, i))) return -1;
+    if (!(v = option_value(argc, argv, i))) return -1;
     for (size_t k = 0; k < sizeof vehicle_names / sizeof *vehicle_names; k++)
       if (!strcmp(v, vehicle_names[k])) {
-        r->vehicle = (fk_vehicle)k;
+        r->vehicle = (vehicle_kind)k;
         return 1;
       }
     message_error("--vehicle '%s' is not one of coaster, ground, aircraft, auto", v);
@@ -82,11 +82,11 @@ int fk_rider_option(fk_rider_cli *r, int argc, char **argv, int *i) {
   return 0;
 }
 
-int fk_rider_wanted(const fk_rider_cli *r, int timed_input) {
+int rider_wanted(const rider_cli *r, int timed_input) {
   return r->energy || timed_input;
 }
 
-int fk_rider_options_check(const fk_rider_cli *r, int timed_input) {
+int rider_options_check(const rider_cli *r, int timed_input) {
   if (r->energy) {
     if (r->lift && r->opts.v0 == 0) {
       message_error("--lift needs a positive --speed (the chain's speed)");
@@ -103,7 +103,7 @@ int fk_rider_options_check(const fk_rider_cli *r, int timed_input) {
     return -1;
   }
   if (!timed_input && (r->opts.heartline != 0 || r->opts.gravity != FK_STANDARD_GRAVITY ||
-                       r->vehicle != FK_VEHICLE_AUTO)) {
+                       r->vehicle != VEHICLE_AUTO)) {
     message_error("%s needs --speed V0 or a track with time stamps",
                  r->opts.heartline != 0                   ? "--heartline"
                  : r->opts.gravity != FK_STANDARD_GRAVITY ? "--gravity"
@@ -122,13 +122,13 @@ static size_t highest_point_end(const fk_frames *f) {
 }
 
 /* The message for a failed fk_rider_compute. */
-static void rider_error(fk_status st, const fk_rider_cli *r, const fk_frames *f) {
+static void rider_error(fk_status st, const rider_cli *r, const fk_frames *f) {
   const size_t i = r->sum.bad_sample;
   const double t = i < f->n ? f->t[i] : 0.0;
   if (st == FK_EDEGENERATE) /* rider.h: at least one sample needs a tangent */
     message_error("rider physics: no sample has a tangent (the speed is zero within its error "
                  "bar everywhere), so the rider has no direction");
-  else if (st == FK_EINVAL && i < f->n && r->vehicle_used == FK_VEHICLE_GROUND)
+  else if (st == FK_EINVAL && i < f->n && r->vehicle_used == VEHICLE_GROUND)
     /* rider.h: an up vector parallel to T; the road's up is z */
     message_error("--vehicle ground: the track is vertical at sample %zu (t = %.17g), where a "
                  "road has no up (the horizontal is not defined); use --vehicle aircraft or "
@@ -142,18 +142,18 @@ static void rider_error(fk_status st, const fk_rider_cli *r, const fk_frames *f)
 }
 
 /* The vehicle that auto stands for (rider_arrays.h). */
-static fk_vehicle resolve_vehicle(const fk_rider_cli *r) {
-  if (r->vehicle != FK_VEHICLE_AUTO) return r->vehicle;
-  return r->enu ? FK_VEHICLE_GROUND : FK_VEHICLE_COASTER;
+static vehicle_kind resolve_vehicle(const rider_cli *r) {
+  if (r->vehicle != VEHICLE_AUTO) return r->vehicle;
+  return r->enu ? VEHICLE_GROUND : VEHICLE_COASTER;
 }
 
-int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec3 *up) {
+int add_rider_arrays(analysis *a, rider_cli *r, int timed, const fk_vec3 *up) {
   fk_vtk_poly *p = a->poly;
   fk_rider out = {0};
   fk_vec3 *road_up = NULL;
   r->vehicle_used = resolve_vehicle(r);
   r->opts.timed = timed && !r->energy;
-  if (r->vehicle_used == FK_VEHICLE_GROUND) {
+  if (r->vehicle_used == VEHICLE_GROUND) {
     /* rider.h makes each up[i] perpendicular to T_i: (0, 0, 1) becomes the
      * horizontal road's up in the vertical plane through T */
     if (!(road_up = malloc(a->frames.n * sizeof *road_up))) {
@@ -162,8 +162,8 @@ int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec
     }
     for (size_t i = 0; i < a->frames.n; i++) road_up[i] = (fk_vec3){0, 0, 1};
   }
-  r->opts.up = r->vehicle_used == FK_VEHICLE_GROUND ? road_up
-               : r->vehicle_used == FK_VEHICLE_COASTER ? up
+  r->opts.up = r->vehicle_used == VEHICLE_GROUND ? road_up
+               : r->vehicle_used == VEHICLE_COASTER ? up
                                                         : NULL; /* aircraft: banked */
   r->opts.lift_end = r->lift ? highest_point_end(&a->frames) : 0;
   r->frames = &a->frames;
@@ -189,7 +189,7 @@ int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec
                                                         r->opts.front_error, &r->front_first);
   /* the rider keeps no pointer to the up vectors: the road's go now */
   free(road_up);
-  r->opts.up = r->vehicle_used == FK_VEHICLE_COASTER ? up : NULL;
+  r->opts.up = r->vehicle_used == VEHICLE_COASTER ? up : NULL;
   if (st != FK_OK) return -1;
   r->speed = out.speed;
   r->g[0] = out.g_vertical;
@@ -198,13 +198,13 @@ int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec
   r->g_error[0] = out.g_vertical_error;
   r->g_error[1] = out.g_lateral_error;
   r->g_error[2] = out.g_longitudinal_error;
-  if (fk_report_add_section(&a->report, (fk_report_section){fk_rider_report_json,
-                                                            fk_rider_report_summary, r}))
+  if (report_add_section(&a->report, (report_section){rider_report_json,
+                                                            rider_report_summary, r}))
     return -1;
-  if (r->vehicle_used == FK_VEHICLE_GROUND &&
-      (fk_ground_report_compute(r, &r->ground) ||
-       fk_report_add_section(&a->report, (fk_report_section){fk_ground_report_json,
-                                                             fk_ground_report_summary,
+  if (r->vehicle_used == VEHICLE_GROUND &&
+      (ground_report_compute(r, &r->ground) ||
+       report_add_section(&a->report, (report_section){ground_report_json,
+                                                             ground_report_summary,
                                                              &r->ground})))
     return -1;
   r->up = out.up;

@@ -2,8 +2,8 @@
  * options, the point arrays of the curve file and the report's "rider"
  * section (and, for a ground vehicle, "ground"), shared by analyze and
  * track. */
-#ifndef FK_CLI_RIDER_ARRAYS_H
-#define FK_CLI_RIDER_ARRAYS_H
+#ifndef CLI_RIDER_ARRAYS_H
+#define CLI_RIDER_ARRAYS_H
 
 #include "analysis.h"
 #include "frenetkit/geo/geo.h"
@@ -25,27 +25,27 @@
  *   aircraft  coordinated flight (section 23.6): banked for zero lateral
  *             force, the file's up vectors ignored;
  *   auto      ground on a geodetic track (enu given), else coaster. */
-typedef enum fk_vehicle {
-  FK_VEHICLE_AUTO = 0,
-  FK_VEHICLE_COASTER,
-  FK_VEHICLE_GROUND,
-  FK_VEHICLE_AIRCRAFT
-} fk_vehicle;
+typedef enum vehicle_kind {
+  VEHICLE_AUTO = 0,
+  VEHICLE_COASTER,
+  VEHICLE_GROUND,
+  VEHICLE_AIRCRAFT
+} vehicle_kind;
 
 /* "auto", "coaster", "ground", "aircraft"; "?" for anything else. */
-const char *fk_vehicle_name(fk_vehicle v);
+const char *vehicle_name(vehicle_kind v);
 
-typedef struct fk_rider_cli {
+typedef struct rider_cli {
   int energy;         /* --speed given: speed from energy */
   int lift;           /* --lift: a chain up to the highest point */
-  fk_vehicle vehicle; /* --vehicle, FK_VEHICLE_AUTO by default */
+  vehicle_kind vehicle; /* --vehicle, VEHICLE_AUTO by default */
   fk_rider_opts opts;
-  /* set by the command before fk_add_rider_arrays: the east-north-up frame
+  /* set by the command before add_rider_arrays: the east-north-up frame
      of a geodetic track (NULL otherwise); picks ground under auto and gives
      the ground report its latitudes and longitudes. Not owned. */
   const fk_geo_enu *enu;
-  /* after fk_add_rider_arrays: */
-  fk_vehicle vehicle_used; /* never auto */
+  /* after add_rider_arrays: */
+  vehicle_kind vehicle_used; /* never auto */
   size_t front_disagreements, front_first; /* opts.front against the fit's T
                                               (fk_rider_front_disagreements) */
   fk_rider_summary sum;
@@ -53,26 +53,26 @@ typedef struct fk_rider_cli {
   const fk_vec3 *up, *left; /* the rider's frame, in the polydata */
   const double *speed;      /* the rider's speed (m/s), in the polydata */
   const double *g[3], *g_error[3]; /* vertical, lateral, longitudinal */
-  fk_ground_report ground;  /* vehicle_used == FK_VEHICLE_GROUND */
-} fk_rider_cli;
+  ground_report ground;  /* vehicle_used == VEHICLE_GROUND */
+} rider_cli;
 
-void fk_rider_cli_init(fk_rider_cli *r);
+void rider_cli_init(rider_cli *r);
 /* --speed V0, --friction MU, --drag K, --lift, --heartline H, --gravity G,
  * --vehicle V: 1 if argv[*i] is one (consumed), 0 if not, -1 after a
  * message (one line naming the option and the bad value). */
-int fk_rider_option(fk_rider_cli *r, int argc, char **argv, int *i);
+int rider_option(rider_cli *r, int argc, char **argv, int *i);
 /* After the options: -1 after a message if they do not fit together
  * (friction, drag, lift without --speed; heartline, gravity or a vehicle
  * without --speed or time stamps, ...). timed_input: the
  * curve's parameter is time (a track with time stamps). */
-int fk_rider_options_check(const fk_rider_cli *r, int timed_input);
-extern const char fk_rider_options_help[];
+int rider_options_check(const rider_cli *r, int timed_input);
+extern const char rider_options_help[];
 
 /* Physics wanted: --speed given, or the parameter is time. */
-int fk_rider_wanted(const fk_rider_cli *r, int timed_input);
+int rider_wanted(const rider_cli *r, int timed_input);
 
 /* Compute the rider's speed, time, frame and g-forces on a's frames (after
- * fk_analysis_add_rmf), add the arrays rider_speed, rider_time, g_vertical,
+ * analysis_add_rmf), add the arrays rider_speed, rider_time, g_vertical,
  * g_lateral, g_longitudinal, g_vertical_error, g_lateral_error,
  * g_longitudinal_error, rider_up, rider_left, weightless, weightless_possible
  * to a->poly, and the report section "rider" (rider_report.h), and for a
@@ -82,6 +82,6 @@ int fk_rider_wanted(const fk_rider_cli *r, int timed_input);
  * "Given tangents"). r->enu as above. r must outlive the
  * report. Returns 0, or -1 after a message (for a ground vehicle on a
  * vertical tangent, one naming the sample). */
-int fk_add_rider_arrays(fk_analysis *a, fk_rider_cli *r, int timed, const fk_vec3 *up);
+int add_rider_arrays(analysis *a, rider_cli *r, int timed, const fk_vec3 *up);
 
 #endif

@@ -79,9 +79,9 @@ static void json_count(FILE *o, const char *key, fk_rider_count c, const fk_fram
   fputc('}', o);
 }
 
-/* Where the rider's up comes from (rider_arrays.h, fk_vehicle). */
-static const char *up_source(const fk_rider_cli *r) {
-  if (r->vehicle_used == FK_VEHICLE_GROUND) return "road";
+/* Where the rider's up comes from (rider_arrays.h, vehicle_kind). */
+static const char *up_source(const rider_cli *r) {
+  if (r->vehicle_used == VEHICLE_GROUND) return "road";
   return r->opts.up ? "file" : "banked";
 }
 
@@ -94,8 +94,8 @@ static const char *comfort_verdict(const fk_rider_summary *s) {
   return "within";
 }
 
-void fk_rider_report_json(FILE *o, const void *ctx) {
-  const fk_rider_cli *r = ctx;
+void rider_report_json(FILE *o, const void *ctx) {
+  const rider_cli *r = ctx;
   const fk_rider_summary *s = &r->sum;
   const fk_frames *f = r->frames;
   static const char *names[3] = {"g_vertical", "g_lateral", "g_longitudinal"};
@@ -103,9 +103,9 @@ void fk_rider_report_json(FILE *o, const void *ctx) {
                                  {&s->lateral_max, &s->lateral_min},
                                  {&s->longitudinal_max, &s->longitudinal_min}};
   fprintf(o, "\"rider\": {\n    \"mode\": \"%s\", \"vehicle\": ", r->energy ? "energy" : "timed");
-  json_str(o, fk_vehicle_name(r->vehicle_used));
+  json_str(o, vehicle_name(r->vehicle_used));
   fputs(", \"vehicle_option\": ", o);
-  json_str(o, fk_vehicle_name(r->vehicle));
+  json_str(o, vehicle_name(r->vehicle));
   fputs(", \"up\": ", o);
   json_str(o, up_source(r));
   fputs(", \"tangent\": ", o);
@@ -252,20 +252,20 @@ static void print_comfort(FILE *o, const fk_rider_summary *s, const fk_frames *f
             ov->possible, un->possible, la->possible, f->arclength[first]);
 }
 
-void fk_rider_report_summary(FILE *o, const void *ctx) {
-  const fk_rider_cli *r = ctx;
+void rider_report_summary(FILE *o, const void *ctx) {
+  const rider_cli *r = ctx;
   const fk_rider_summary *s = &r->sum;
   const fk_frames *f = r->frames;
   fprintf(o, "  rider           %s, speed max %.3f m/s (s = %.1f m), ride %.2f s\n",
           r->energy ? "speed from energy" : "speed from the time stamps", s->speed_max.value,
           f->arclength[s->speed_max.sample < f->n ? s->speed_max.sample : 0], s->duration);
-  const char *how = r->vehicle_used == FK_VEHICLE_GROUND     ? "the horizontal road's up"
-                    : r->vehicle_used == FK_VEHICLE_AIRCRAFT ? "coordinated flight: banked for "
+  const char *how = r->vehicle_used == VEHICLE_GROUND     ? "the horizontal road's up"
+                    : r->vehicle_used == VEHICLE_AIRCRAFT ? "coordinated flight: banked for "
                                                                "zero lateral force"
                     : r->opts.up                             ? "the file's up vectors"
                                                              : "banked for zero lateral force";
-  fprintf(o, "  vehicle         %s (%s; %s)\n", fk_vehicle_name(r->vehicle_used), how,
-          r->vehicle != FK_VEHICLE_AUTO ? "--vehicle"
+  fprintf(o, "  vehicle         %s (%s; %s)\n", vehicle_name(r->vehicle_used), how,
+          r->vehicle != VEHICLE_AUTO ? "--vehicle"
           : r->enu ? "auto: a geodetic track, --vehicle to change"
                    : "auto: not a geodetic track, --vehicle to change");
   if (r->opts.front) {

@@ -13,7 +13,7 @@
  * FK_CLOSED_FRAME_GAP. */
 #define TANGENT_CLOSED 1e-7
 
-int fk_add_rmf_arrays(fk_vtk_poly *poly, const fk_frames *f, fk_rmf_summary *out,
+int add_rmf_arrays(fk_vtk_poly *poly, const fk_frames *f, rmf_summary *out,
                       const fk_vec3 **normal, const fk_vec3 **binormal) {
   const size_t n = f->n;
   double *r = fk_vtk_poly_array_f64(poly, "rmf_normal", 3);
@@ -51,7 +51,7 @@ int fk_add_rmf_arrays(fk_vtk_poly *poly, const fk_frames *f, fk_rmf_summary *out
                       out->ninflections);
   for (size_t k = 0; k < out->ninflections; k++) {
     for (size_t i = all[k].first; i <= all[k].last && i < n; i++) infl[i] = 1;
-    if (k < FK_REPORT_INFLECTIONS) out->inflections[k] = all[k];
+    if (k < REPORT_INFLECTIONS) out->inflections[k] = all[k];
   }
   free(all);
   /* an end without a tangent (speed zero within its bar: T = 0) cannot

@@ -1,20 +1,20 @@
 /* rmf_arrays.h -- the rotation-minimising frame and the inflections of an
  * analysed curve, added to its polydata and its report. */
-#ifndef FK_CLI_RMF_ARRAYS_H
-#define FK_CLI_RMF_ARRAYS_H
+#ifndef CLI_RMF_ARRAYS_H
+#define CLI_RMF_ARRAYS_H
 
 #include "frenetkit/frames.h"
 #include "frenetkit/rmf.h"
 #include "frenetkit/vtk/poly.h"
 
-#define FK_REPORT_INFLECTIONS 64 /* listed in the report; all are counted */
+#define REPORT_INFLECTIONS 64 /* listed in the report; all are counted */
 
-typedef struct fk_rmf_summary {
+typedef struct rmf_summary {
   int closed;      /* the tangent returns: a holonomy exists */
   double holonomy; /* the RMF's closure defect, radians (rmf.h) */
   size_t ninflections;
-  fk_inflection inflections[FK_REPORT_INFLECTIONS];
-} fk_rmf_summary;
+  fk_inflection inflections[REPORT_INFLECTIONS];
+} rmf_summary;
 
 /* Add the point arrays rmf_normal, rmf_binormal (the RMF started from the
  * first regular Frenet normal), twist (the angle from the RMF normal to the
@@ -25,7 +25,7 @@ typedef struct fk_rmf_summary {
  * that hides every turn) the RMF starts from the vertical (0, 0, 1) made
  * normal to the first tangent, or from (1, 0, 0) where that tangent is
  * within 26 degrees of vertical. Returns 0, or -1 with a message. */
-int fk_add_rmf_arrays(fk_vtk_poly *poly, const fk_frames *f, fk_rmf_summary *out,
+int add_rmf_arrays(fk_vtk_poly *poly, const fk_frames *f, rmf_summary *out,
                       const fk_vec3 **normal, const fk_vec3 **binormal);
 
 #endif

@@ -22,7 +22,7 @@ static int write_literal(FILE *f, const char *base) {
   return fputc('"', f) == EOF ? -1 : 0;
 }
 
-int fk_scene_write(const char *path, const char *base, char *err, size_t err_size) {
+int scene_write(const char *path, const char *base, char *err, size_t err_size) {
   const char *text = (const char *)fk_scene_template;
   const char *at = strstr(text, placeholder);
   FILE *f = fopen(path, "w");

@@ -9,14 +9,14 @@
  * rotation vectors in the ball B3(pi)) and a time slider that moves the
  * frame; under pvbatch it takes --png, --size, --chart, --movie, --frames
  * (used by `frenetkit render`). */
-#ifndef FK_CLI_SCENE_H
-#define FK_CLI_SCENE_H
+#ifndef CLI_SCENE_H
+#define CLI_SCENE_H
 
 #include <stddef.h>
 
 /* Write the scene script for base name `base` (any bytes but NUL: quotes,
  * backslashes and non-ASCII are escaped) to `path`. Returns 0, or -1 with
  * "cannot write 'PATH': reason" in err (err_size bytes, NUL-terminated). */
-int fk_scene_write(const char *path, const char *base, char *err, size_t err_size);
+int scene_write(const char *path, const char *base, char *err, size_t err_size);
 
 #endif

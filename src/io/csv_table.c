@@ -103,7 +103,7 @@ static void write_header(FILE *fp, const fk_vtk_poly *curve) {
   fputc('\n', fp);
 }
 
-int fk_csv_table_write(const fk_vtk_poly *curve, const char *path) {
+int csv_table_write(const fk_vtk_poly *curve, const char *path) {
   size_t ncol = 0;
   column *col = columns_of(curve, path, &ncol);
   if (!col) return -1;

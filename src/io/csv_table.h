@@ -18,8 +18,8 @@
  * infinity (never in frenetkit's arrays: degenerate samples are 0 and
  * flagged) as printf writes them ("nan", "inf").
  */
-#ifndef FK_CLI_CSV_TABLE_H
-#define FK_CLI_CSV_TABLE_H
+#ifndef CLI_CSV_TABLE_H
+#define CLI_CSV_TABLE_H
 
 #include "frenetkit/vtk/poly.h"
 
@@ -28,11 +28,11 @@
  * renames). Returns 0, or -1 after a message through message_error naming
  * path and the reason (no points; cannot create; a write error such as a
  * full disk, found at the latest when the file is closed). On failure a
- * partial file may remain at path: the caller's fk_outset_abort removes
+ * partial file may remain at path: the caller's outset_abort removes
  * it. Time: 1.7 s CPU for 10^6 rows of 41 columns (38 Float64, 765 MB)
  * on the project's shared machine under load; g17_format (g17.h) takes 33
  * ns a value where printf's "%.17g" takes 225 ns (6.7x, same run), which
  * would make it 9 s. */
-int fk_csv_table_write(const fk_vtk_poly *curve, const char *path);
+int csv_table_write(const fk_vtk_poly *curve, const char *path);
 
 #endif

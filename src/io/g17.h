@@ -1,8 +1,8 @@
 /* g17.h -- a double as printf's "%.17g" writes it, 6.7 times faster (the
  * CSV tables' Float64 columns: 10^6 rows of 38 of them take 1.7 s instead
  * of 9 s). */
-#ifndef FK_IO_G17_H
-#define FK_IO_G17_H
+#ifndef IO_G17_H
+#define IO_G17_H
 
 /* The buffer g17_format needs: "-d.dddddddddddddddde-308" and a NUL. */
 #define G17_MAX 32

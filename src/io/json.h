@@ -1,7 +1,7 @@
 /* json.h -- the JSON values every .json file and --json output of
  * frenetkit is made of: numbers, 3-vectors, strings. */
-#ifndef FK_IO_JSON_H
-#define FK_IO_JSON_H
+#ifndef IO_JSON_H
+#define IO_JSON_H
 
 #include <stdio.h>
 

@@ -1,8 +1,8 @@
 /* message.h -- the one line on stderr that every refusal prints,
  * "frenetkit CMD: what is wrong", shared by the command line and the text
  * I/O it calls (which never print anything else to stderr). */
-#ifndef FK_IO_MESSAGE_H
-#define FK_IO_MESSAGE_H
+#ifndef IO_MESSAGE_H
+#define IO_MESSAGE_H
 
 /* The running command's name for messages, e.g. "analyze" ("" at first). */
 void message_command(const char *name);

@@ -9,8 +9,8 @@
 
 #include "message.h"
 
-int fk_outset_prepare_dir(const char *dir) {
-  char path[FK_PATH_MAX];
+int outset_prepare_dir(const char *dir) {
+  char path[OUT_PATH_MAX];
   if (!*dir) {
     message_error("output folder '' is empty");
     return -1;
@@ -45,15 +45,15 @@ int fk_outset_prepare_dir(const char *dir) {
   return 0;
 }
 
-const char *fk_outset_add(fk_outset *o, const char *dir, const char *file) {
-  if (o->n == FK_OUTSET_MAX) {
+const char *outset_add(outset *o, const char *dir, const char *file) {
+  if (o->n == OUTSET_MAX) {
     message_error("too many output files");
     return NULL;
   }
   int i = o->n;
-  if (snprintf(o->final_path[i], FK_PATH_MAX, "%s/%s", dir, file) >= FK_PATH_MAX ||
-      snprintf(o->temp_path[i], FK_PATH_MAX, "%s/.%s.partial.%ld", dir, file,
-               (long)getpid()) >= FK_PATH_MAX) {
+  if (snprintf(o->final_path[i], OUT_PATH_MAX, "%s/%s", dir, file) >= OUT_PATH_MAX ||
+      snprintf(o->temp_path[i], OUT_PATH_MAX, "%s/.%s.partial.%ld", dir, file,
+               (long)getpid()) >= OUT_PATH_MAX) {
     message_error("output path '%s/%s' is too long", dir, file);
     return NULL;
   }
@@ -61,14 +61,14 @@ const char *fk_outset_add(fk_outset *o, const char *dir, const char *file) {
   return o->temp_path[i];
 }
 
-int fk_outset_commit(fk_outset *o) {
+int outset_commit(outset *o) {
   /* rename() cannot replace a folder with a file: find that before the
    * first rename, so a failure leaves none of the set behind. */
   for (int i = 0; i < o->n; i++) {
     struct stat st;
     if (stat(o->final_path[i], &st) == 0 && S_ISDIR(st.st_mode)) {
       message_error("cannot replace '%s': it is a folder", o->final_path[i]);
-      fk_outset_abort(o);
+      outset_abort(o);
       return -1;
     }
   }
@@ -84,13 +84,13 @@ int fk_outset_commit(fk_outset *o) {
   return 0;
 }
 
-void fk_outset_abort(fk_outset *o) {
+void outset_abort(outset *o) {
   for (int i = 0; i < o->n; i++) remove(o->temp_path[i]);
   o->n = 0;
 }
 
-void fk_outset_error(const fk_outset *o, const char *msg) {
-  char out[2 * FK_PATH_MAX];
+void outset_error(const outset *o, const char *msg) {
+  char out[2 * OUT_PATH_MAX];
   size_t w = 0;
   while (*msg && w + 1 < sizeof out) {
     int hit = -1;

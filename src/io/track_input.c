@@ -13,7 +13,7 @@
 #include "message.h"
 #include "outset.h"
 
-enum { ERR_LEN = FK_PATH_MAX + 512 };
+enum { ERR_LEN = OUT_PATH_MAX + 512 };
 
 /* What `track` holds per fix at its peak, end to end (the text, the
  * columns, the frames and every output array): make bench part (3)
@@ -121,7 +121,7 @@ static int segment_table(fk_gpx_segment *s, const char *path, fk_track_table *t)
 }
 
 static int read_gpx(FILE *fp, const char *path, const char *head, size_t headlen,
-                    fk_track_input *in) {
+                    track_input *in) {
   char err[ERR_LEN];
   const size_t budget = fix_budget();
   const size_t max_points = budget && budget < FK_GPX_DEFAULT_MAX_POINTS ? budget : 0;
@@ -138,7 +138,7 @@ static int read_gpx(FILE *fp, const char *path, const char *head, size_t headlen
   }
   for (size_t k = 0; k < in->g.nseg; k++) {
     fk_gpx_segment *s = &in->g.seg[k];
-    fk_track_piece *p = &in->piece[k];
+    track_piece *p = &in->piece[k];
     if (segment_table(s, path, &p->tab)) return -1;
     in->n = k + 1;
     p->kind = s->kind;
@@ -150,7 +150,7 @@ static int read_gpx(FILE *fp, const char *path, const char *head, size_t headlen
 }
 
 static int read_table(FILE *fp, const char *path, const char *head, size_t headlen,
-                      fk_track_format f, size_t min_points, fk_track_input *in) {
+                      fk_track_format f, size_t min_points, track_input *in) {
   char err[ERR_LEN];
   if (!(in->piece = calloc(1, sizeof *in->piece))) {
     message_error("%s: out of memory", path);
@@ -189,8 +189,8 @@ static int read_table(FILE *fp, const char *path, const char *head, size_t headl
   return 0;
 }
 
-int fk_track_input_read(const char *path, int want_gpx, fk_track_format f,
-                        size_t min_points, fk_track_input *in) {
+int track_input_read(const char *path, int want_gpx, fk_track_format f,
+                        size_t min_points, track_input *in) {
   memset(in, 0, sizeof *in);
   FILE *fp = fopen(path, "rb");
   if (!fp) {
@@ -210,11 +210,11 @@ int fk_track_input_read(const char *path, int want_gpx, fk_track_format f,
   int rc = gpx ? read_gpx(fp, path, head, k, in)
                : read_table(fp, path, head, k, f, min_points, in);
   fclose(fp);
-  if (rc) fk_track_input_free(in);
+  if (rc) track_input_free(in);
   return rc;
 }
 
-void fk_track_input_free(fk_track_input *in) {
+void track_input_free(track_input *in) {
   if (!in) return;
   for (size_t k = 0; in->piece && k < in->n; k++) fk_track_table_free(&in->piece[k].tab);
   free(in->piece);
@@ -222,11 +222,11 @@ void fk_track_input_free(fk_track_input *in) {
   memset(in, 0, sizeof *in);
 }
 
-void fk_track_piece_describe(const fk_track_input *in, size_t k, char *buf, size_t len) {
+void track_piece_describe(const track_input *in, size_t k, char *buf, size_t len) {
   if (!len) return;
   buf[0] = '\0';
   if (!in->gpx || k >= in->n) return;
-  const fk_track_piece *p = &in->piece[k];
+  const track_piece *p = &in->piece[k];
   const char *version = in->gpx_version == 11 ? "1.1" : in->gpx_version == 10 ? "1.0" : "";
   int w = snprintf(buf, len, "gpx%s%s", *version ? " " : "", version);
   if (w < 0 || (size_t)w >= len) return;

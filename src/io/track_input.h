@@ -29,45 +29,45 @@
  * Errors: one line on stderr, "FILE:LINE: what is wrong" (the readers'
  * messages: FILE:LINE:COLUMN for XML; "FILE: no track or route points" for
  * a GPX file without any), and -1. */
-#ifndef FK_CLI_TRACK_INPUT_H
-#define FK_CLI_TRACK_INPUT_H
+#ifndef CLI_TRACK_INPUT_H
+#define CLI_TRACK_INPUT_H
 
 #include <stddef.h>
 
 #include "frenetkit/io/gpx.h"
 #include "frenetkit/io/track_table.h"
 
-typedef struct fk_track_piece {
+typedef struct track_piece {
   fk_track_table tab;
   /* GPX only (else kind 0, track = part = 0, name NULL): */
   fk_gpx_kind kind;
   size_t track, part;   /* gpx.h's fk_gpx_segment.track, .part */
   const char *name;     /* the trk's (rte's) name, UTF-8, or NULL; owned by
                            the input's gpx */
-} fk_track_piece;
+} track_piece;
 
-typedef struct fk_track_input {
+typedef struct track_input {
   int gpx;              /* 1: the file was GPX */
   int gpx_version;      /* 11, 10, or 0 (no namespace); GPX only */
   size_t n;             /* pieces: 1 for a table, >= 1 segments for GPX */
-  fk_track_piece *piece;
+  track_piece *piece;
   fk_gpx g;             /* what is left of the GPX: the names */
-} fk_track_input;
+} track_input;
 
 /* Read path into *in (zeroed first). want_gpx: 1 for --format gpx, else 0
  * and f the table format (FK_TRACK_AUTO: decided by content as above).
  * min_points: for a table, the least number of rows (track_table.h).
  * Returns 0, or -1 after a message (*in is then empty). */
-int fk_track_input_read(const char *path, int want_gpx, fk_track_format f,
-                        size_t min_points, fk_track_input *in);
+int track_input_read(const char *path, int want_gpx, fk_track_format f,
+                        size_t min_points, track_input *in);
 
 /* The pieces' tables are taken over by the caller as they are used
  * (fk_track_table_free on in->piece[k].tab, or a move that zeroes it);
  * this frees what is left. Accepts a zeroed struct. */
-void fk_track_input_free(fk_track_input *in);
+void track_input_free(track_input *in);
 
 /* A display name of piece k: "gpx 1.1, trk 2 'Morning ride' segment 1 of
  * 3" for GPX, or "" for a table, into buf. */
-void fk_track_piece_describe(const fk_track_input *in, size_t k, char *buf, size_t len);
+void track_piece_describe(const track_input *in, size_t k, char *buf, size_t len);
 
 #endif

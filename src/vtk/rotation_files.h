@@ -1,7 +1,7 @@
 /* rotation_files.h -- the files of a rotation curve (rotation_vtp.h), for
  * analyze (the Frenet rotation curve) and rotation-curve. */
-#ifndef FK_CLI_ROTATION_FILES_H
-#define FK_CLI_ROTATION_FILES_H
+#ifndef CLI_ROTATION_FILES_H
+#define CLI_ROTATION_FILES_H
 
 #include <stddef.h>
 
@@ -15,7 +15,7 @@
  * Frenet frame anywhere) the columns, ball, lift and frame files are
  * written empty (no points), so the set is whole and replaces an older
  * one. Returns 0, or -1 with a message. */
-int fk_write_rotation_files(fk_outset *o, const char *dir, const char *base,
+int write_rotation_files(outset *o, const char *dir, const char *base,
                             const fk_quat *q, const double *t, size_t n,
                             fk_vtk_compression c);
 

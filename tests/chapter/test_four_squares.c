@@ -60,7 +60,7 @@ int main(void) {
     CHECK(fk_iquat_conj(p).b == -1 && fk_iquat_conj(p).a == 1);
   }
 
-  for (k = 0; k < 100000; k++) { /* (23.21), components up to 2^14 (lagrange.h) */
+  for (k = 0; k < 100000; k++) { /* (23.21), components up to 2^14 (chapter/four_squares.h) */
     fk_iquat p = fk_iquat_make(rint_(-16384, 16384), rint_(-16384, 16384),
                                rint_(-16384, 16384), rint_(-16384, 16384));
     fk_iquat q = fk_iquat_make(rint_(-16384, 16384), rint_(-16384, 16384),

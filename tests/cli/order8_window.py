@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""order8_window.py -- the derivation of FK_VACC_D12 and FK_VACC_D3
+"""order8_window.py -- the derivation of VACC_D12 and VACC_D3
 (src/chapter/claims/claims.h), the accuracy `frenetkit verify` demands of the
 library's derivatives, made reproducible.
 
@@ -20,7 +20,7 @@ from fractions import Fraction
 import math
 import sys
 
-D12, D3 = 3e-10, 1e-9          # FK_VACC_D12, FK_VACC_D3 in src/chapter/claims/claims.h
+D12, D3 = 3e-10, 1e-9          # VACC_D12, VACC_D3 in src/chapter/claims/claims.h
 LAMBDAS = (0.028, 0.04, 0.056, 0.08, 0.112)
 
 

@@ -8,7 +8,7 @@ foreach(group all_pass json only seed usage)
             $<TARGET_FILE:frenetkit_cli> ${group})
 endforeach()
 # The derivation of the accuracy `verify` demands of the library's
-# derivatives (FK_VACC_D12, FK_VACC_D3 in src/chapter/claims/claims.h),
+# derivatives (VACC_D12, VACC_D3 in src/chapter/claims/claims.h),
 # re-measured: order-8 differences at any balanced step.
 add_test(NAME cli.verify_accuracy_window
   COMMAND ${FK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/order8_window.py)

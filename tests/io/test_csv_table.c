@@ -273,7 +273,7 @@ static void test_table(void) {
   char path[4200];
   snprintf(path, sizeof path, "%s/table.csv", outdir);
   fk_vtk_poly *p = table_poly();
-  CHECK(fk_csv_table_write(p, path) == 0);
+  CHECK(csv_table_write(p, path) == 0);
   size_t len = 0;
   char *text = slurp(path, &len);
   CHECK(text != NULL);
@@ -315,27 +315,27 @@ static void test_table_errors(void) {
   struct stat st;
   /* No poly, or no points: nothing is created. */
   snprintf(path, sizeof path, "%s/none.csv", outdir);
-  CHECK(fk_csv_table_write(NULL, path) == -1);
+  CHECK(csv_table_write(NULL, path) == -1);
   fk_vtk_poly *p = fk_vtk_poly_create();
-  CHECK(fk_csv_table_write(p, path) == -1);
+  CHECK(csv_table_write(p, path) == -1);
   CHECK(stat(path, &st) != 0);
   /* A missing folder. */
   fk_vtk_poly_points(p, 3);
   snprintf(path, sizeof path, "%s/missing/dir.csv", outdir);
-  CHECK(fk_csv_table_write(p, path) == -1);
+  CHECK(csv_table_write(p, path) == -1);
   /* Points only: the header is x,y,z. */
   const void *d = NULL;
   CHECK(fk_vtk_poly_points_info(p, NULL, &d) == FK_VTK_OK && d != NULL);
   double *xyz = (double *)d; /* the poly's own buffer, as allocated */
   for (int k = 0; xyz && k < 9; k++) xyz[k] = k;
   snprintf(path, sizeof path, "%s/points.csv", outdir);
-  CHECK(fk_csv_table_write(p, path) == 0);
+  CHECK(csv_table_write(p, path) == 0);
   size_t len;
   char *text = slurp(path, &len);
   CHECK(text && strcmp(text, "x,y,z\n0,1,2\n3,4,5\n6,7,8\n") == 0);
   free(text);
   /* A full disk: found when the data are written or the file closed. */
-  if (stat("/dev/full", &st) == 0) CHECK(fk_csv_table_write(p, "/dev/full") == -1);
+  if (stat("/dev/full", &st) == 0) CHECK(csv_table_write(p, "/dev/full") == -1);
   fk_vtk_poly_free(p);
 }
 

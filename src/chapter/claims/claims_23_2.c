@@ -14,140 +14,140 @@
 
 /* Lemma 23.5 (23.17): Re(q1 q2) = a1 a2 - v1.v2, Im = a1 v2 + a2 v1 + v1 x v2,
  * the right-hand side from the vector operations of vec3.h. */
-static void lemma_23_5(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void lemma_23_5(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double worst = 0.0;
-  fk_vrng_init(&g, ctx, "Lemma 23.5");
+  vrng_init(&g, ctx, "Lemma 23.5");
   for (k = 0; k < ctx->trials; k++) {
-    fk_quat q1 = fk_vrng_unit_quat(&g), q2 = fk_vrng_unit_quat(&g);
+    fk_quat q1 = vrng_unit_quat(&g), q2 = vrng_unit_quat(&g);
     double a1 = fk_quat_re(q1), a2 = fk_quat_re(q2);
     fk_vec3 v1 = fk_quat_im(q1), v2 = fk_quat_im(q2);
     fk_quat want = fk_quat_from_parts(
         a1 * a2 - fk_vec3_dot(v1, v2),
         fk_vec3_add(fk_vec3_add(fk_vec3_scale(v2, a1), fk_vec3_scale(v1, a2)),
                     fk_vec3_cross(v1, v2)));
-    worst = fk_vmax(worst, fk_vqdiff(fk_quat_mul(q1, q2), want));
+    worst = vmax(worst, vqdiff(fk_quat_mul(q1, q2), want));
   }
   r->value = worst;
-  r->tolerance = 8 * FK_VEPS;
-  fk_vjust(r, "8 eps: both sides are 4-term sums of products of unit-size "
+  r->tolerance = 8 * VEPS;
+  vjust(r, "8 eps: both sides are 4-term sums of products of unit-size "
               "components, 2 eps each (quat.h, vec3.h), plus one rounding per "
               "added vector: 4 + 2 eps, rounded up");
 }
 
 /* (23.18): for imaginary q1 = v1, q2 = v2, q1 q2 = -v1.v2 + v1 x v2. */
-static void eq_23_18(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void eq_23_18(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double worst = 0.0;
-  fk_vrng_init(&g, ctx, "(23.18)");
+  vrng_init(&g, ctx, "(23.18)");
   for (k = 0; k < ctx->trials; k++) {
-    fk_vec3 v1 = fk_vrng_unit_vec(&g), v2 = fk_vrng_unit_vec(&g);
+    fk_vec3 v1 = vrng_unit_vec(&g), v2 = vrng_unit_vec(&g);
     fk_quat want = fk_quat_from_parts(-fk_vec3_dot(v1, v2), fk_vec3_cross(v1, v2));
-    worst = fk_vmax(worst, fk_vqdiff(fk_quat_mul(fk_quat_from_parts(0, v1),
+    worst = vmax(worst, vqdiff(fk_quat_mul(fk_quat_from_parts(0, v1),
                                                  fk_quat_from_parts(0, v2)), want));
   }
   r->value = worst;
-  r->tolerance = 4 * FK_VEPS;
-  fk_vjust(r, "4 eps: 3-term dot and 2-term cross products of unit vectors, "
+  r->tolerance = 4 * VEPS;
+  vjust(r, "4 eps: 3-term dot and 2-term cross products of unit vectors, "
               "2 eps each side");
 }
 
 /* Corollary 23.6: (q1 q2) q3 = q1 (q2 q3). */
-static void cor_23_6(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void cor_23_6(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double worst = 0.0;
-  fk_vrng_init(&g, ctx, "Cor 23.6");
+  vrng_init(&g, ctx, "Cor 23.6");
   for (k = 0; k < ctx->trials; k++) {
-    fk_quat q1 = fk_vrng_unit_quat(&g), q2 = fk_vrng_unit_quat(&g);
-    fk_quat q3 = fk_vrng_unit_quat(&g);
-    worst = fk_vmax(worst, fk_vqdiff(fk_quat_mul(fk_quat_mul(q1, q2), q3),
+    fk_quat q1 = vrng_unit_quat(&g), q2 = vrng_unit_quat(&g);
+    fk_quat q3 = vrng_unit_quat(&g);
+    worst = vmax(worst, vqdiff(fk_quat_mul(fk_quat_mul(q1, q2), q3),
                                      fk_quat_mul(q1, fk_quat_mul(q2, q3))));
   }
   r->value = worst;
-  r->tolerance = 8 * FK_VEPS;
-  fk_vjust(r, "8 eps: a product of three unit quaternions, 2 eps per product "
+  r->tolerance = 8 * VEPS;
+  vjust(r, "8 eps: a product of three unit quaternions, 2 eps per product "
               "(quat.h), 4 eps per side");
 }
 
 /* Lemma 23.8 for q with components in [-1, 1] (not unit). */
-static void lemma_23_8_i(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void lemma_23_8_i(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double worst = 0.0;
-  fk_vrng_init(&g, ctx, "Lemma 23.8(i)");
+  vrng_init(&g, ctx, "Lemma 23.8(i)");
   for (k = 0; k < ctx->trials; k++) {
-    fk_quat q = fk_vrng_quat(&g);
-    worst = fk_vmax(worst, fk_vqdiff(fk_quat_mul(q, fk_quat_conj(q)),
+    fk_quat q = vrng_quat(&g);
+    worst = vmax(worst, vqdiff(fk_quat_mul(q, fk_quat_conj(q)),
                                      fk_quat_make(fk_quat_norm2(q), 0, 0, 0)));
   }
   r->value = worst;
-  r->tolerance = 16 * FK_VEPS;
-  fk_vjust(r, "16 eps: |q| <= 2, the product 2 eps |q|^2 = 8 eps, |q|^2 2.5 eps "
+  r->tolerance = 16 * VEPS;
+  vjust(r, "16 eps: |q| <= 2, the product 2 eps |q|^2 = 8 eps, |q|^2 2.5 eps "
               "relative = 10 eps at most: 18 eps worst, but the imaginary part "
               "cancels exactly (a b - b a) and the real part is the same sum: "
               "16 eps");
 }
 
-static void lemma_23_8_ii(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void lemma_23_8_ii(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double worst = 0.0;
-  fk_vrng_init(&g, ctx, "Lemma 23.8(ii)");
+  vrng_init(&g, ctx, "Lemma 23.8(ii)");
   for (k = 0; k < ctx->trials; k++) {
-    fk_quat q1 = fk_vrng_quat(&g), q2 = fk_vrng_quat(&g);
-    worst = fk_vmax(worst, fk_vqdiff(fk_quat_conj(fk_quat_mul(q1, q2)),
+    fk_quat q1 = vrng_quat(&g), q2 = vrng_quat(&g);
+    worst = vmax(worst, vqdiff(fk_quat_conj(fk_quat_mul(q1, q2)),
                                      fk_quat_mul(fk_quat_conj(q2), fk_quat_conj(q1))));
   }
   r->value = worst;
-  r->tolerance = 16 * FK_VEPS;
-  fk_vjust(r, "16 eps: |q1|, |q2| <= 2, each product 2 eps |q1||q2| = 8 eps, "
+  r->tolerance = 16 * VEPS;
+  vjust(r, "16 eps: |q1|, |q2| <= 2, each product 2 eps |q1||q2| = 8 eps, "
               "conj exact; the two sides sum the same four terms in another "
               "order");
 }
 
-static void lemma_23_8_iii(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void lemma_23_8_iii(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double worst = 0.0;
-  fk_vrng_init(&g, ctx, "Lemma 23.8(iii)");
+  vrng_init(&g, ctx, "Lemma 23.8(iii)");
   for (k = 0; k < ctx->trials; k++) {
-    fk_quat q1 = fk_vrng_quat(&g), q2 = fk_vrng_quat(&g);
+    fk_quat q1 = vrng_quat(&g), q2 = vrng_quat(&g);
     double n12 = fk_quat_norm(q1) * fk_quat_norm(q2);
     if (n12 > 0)
-      worst = fk_vmax(worst, fabs(fk_quat_norm(fk_quat_mul(q1, q2)) - n12) / n12);
+      worst = vmax(worst, fabs(fk_quat_norm(fk_quat_mul(q1, q2)) - n12) / n12);
   }
   r->value = worst;
-  r->tolerance = 8 * FK_VEPS;
-  fk_vjust(r, "8 eps relative: the product 2 eps |q1||q2| per component (4 eps "
+  r->tolerance = 8 * VEPS;
+  vjust(r, "8 eps relative: the product 2 eps |q1||q2| per component (4 eps "
               "in norm), each norm 2 eps relative (quat.h), one rounding of "
               "the product of norms");
 }
 
 /* (23.21) in exact integer arithmetic: norm2(p q) = norm2(p) norm2(q). */
-static void eq_23_21(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void eq_23_21(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k, bad = 0;
-  fk_vrng_init(&g, ctx, "(23.21)");
+  vrng_init(&g, ctx, "(23.21)");
   for (k = 0; k < ctx->trials; k++) {
     long long c[8];
     int i;
-    for (i = 0; i < 8; i++) c[i] = (long long)floor(fk_vrng_uniform(&g, -16384.0, 16385.0));
+    for (i = 0; i < 8; i++) c[i] = (long long)floor(vrng_uniform(&g, -16384.0, 16385.0));
     fk_iquat p = fk_iquat_make(c[0], c[1], c[2], c[3]);
     fk_iquat q = fk_iquat_make(c[4], c[5], c[6], c[7]);
     if (fk_iquat_norm2(fk_iquat_mul(p, q)) != fk_iquat_norm2(p) * fk_iquat_norm2(q)) bad++;
   }
   r->value = (double)bad;
   r->tolerance = 0.0;
-  fk_vjust(r, "0 (exact): integer components |c| <= 2^14, so the components of p q "
-              "stay below 2^30 and every norm below 2^62 (lagrange.h); value = number "
+  vjust(r, "0 (exact): integer components |c| <= 2^14, so the components of p q "
+              "stay below 2^30 and every norm below 2^62 (chapter/four_squares.h); value = number "
               "of failures");
 }
 
 /* Theorem 23.9: every n <= FOUR_SQUARES_BOUND is a^2 + b^2 + c^2 + d^2. */
-static void thm_23_9(const fk_vctx *ctx, fk_vresult *r) {
+static void thm_23_9(const vctx *ctx, vresult *r) {
   long long n, s[4], first_bad = -1;
   size_t bad = 0;
   (void)ctx;
@@ -160,16 +160,16 @@ static void thm_23_9(const fk_vctx *ctx, fk_vresult *r) {
   }
   r->value = (double)bad;
   r->tolerance = 0.0;
-  fk_vjust(r, "0 (exact): integer search and integer sums; value = number of "
+  vjust(r, "0 (exact): integer search and integer sums; value = number of "
               "n in [1, %d] without a representation", FOUR_SQUARES_BOUND);
-  if (bad) fk_vnote(r, "first failure n = %lld", first_bad);
+  if (bad) vnote(r, "first failure n = %lld", first_bad);
 }
 
 /* Theorem 23.9, n = 100: exactly the seven solutions with a >= b >= c >= d
  * listed in section 23.2, and the factorisation (1+i+j+k)(3-4j) = 7+7i-j-k,
  * whose factors and product give three of them: 5 (1+i+j+k) = (5,5,5,5),
  * 2 (3-4j) -> (8,6,0,0), and (7,7,1,1). */
-static void thm_23_9_100(const fk_vctx *ctx, fk_vresult *r) {
+static void thm_23_9_100(const vctx *ctx, vresult *r) {
   static const long long want[7][4] = {{10, 0, 0, 0}, {9, 3, 3, 1}, {8, 6, 0, 0},
                                        {8, 4, 4, 2},  {7, 7, 1, 1}, {7, 5, 5, 1},
                                        {5, 5, 5, 5}};
@@ -187,12 +187,12 @@ static void thm_23_9_100(const fk_vctx *ctx, fk_vresult *r) {
   if (fk_iquat_norm2(p) * fk_iquat_norm2(q) != 100 || fk_iquat_norm2(pq) != 100) bad++;
   r->value = (double)bad;
   r->tolerance = 0.0;
-  fk_vjust(r, "0 (exact): integer arithmetic; value = number of mismatches");
-  fk_vnote(r, "%zu solutions of 100 = a^2+b^2+c^2+d^2, a>=b>=c>=d>=0; "
+  vjust(r, "0 (exact): integer arithmetic; value = number of mismatches");
+  vnote(r, "%zu solutions of 100 = a^2+b^2+c^2+d^2, a>=b>=c>=d>=0; "
               "(1+i+j+k)(3-4j) = %lld%+lldi%+lldj%+lldk", n, pq.a, pq.b, pq.c, pq.d);
 }
 
-const fk_vcheck fk_verify_23_2[] = {
+const vcheck verify_23_2[] = {
     {"Lemma 23.5", "Re q1q2 = a1a2 - v1.v2, Im = a1v2 + a2v1 + v1 x v2 (23.17)", 1,
      lemma_23_5},
     {"(23.18)", "v1 v2 = -v1.v2 + v1 x v2 for imaginary quaternions", 1, eq_23_18},
@@ -205,4 +205,4 @@ const fk_vcheck fk_verify_23_2[] = {
     {"Thm 23.9 (n=100)", "the seven solutions for 100; (1+i+j+k)(3-4j) = 7+7i-j-k", 0,
      thm_23_9_100},
 };
-const size_t fk_verify_23_2_n = sizeof fk_verify_23_2 / sizeof fk_verify_23_2[0];
+const size_t verify_23_2_n = sizeof verify_23_2 / sizeof verify_23_2[0];

@@ -13,19 +13,19 @@
  * (cos(l/2) + sin(l/2) x/l, built by fk_quat_from_axis_angle) equals
  * expA[x] as the series (23.8) (fk_mat3_exp of A[x]): two independent
  * routes. */
-static void cor_23_14(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void cor_23_14(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double worst = 0.0;
-  fk_vrng_init(&g, ctx, "Cor 23.14");
+  vrng_init(&g, ctx, "Cor 23.14");
   for (k = 0; k < ctx->trials; k++) {
-    fk_vec3 x = fk_vrng_vec(&g, 1e-3, FK_PI);
+    fk_vec3 x = vrng_vec(&g, 1e-3, FK_PI);
     fk_mat3 Rq = fk_quat_to_mat3(fk_quat_from_axis_angle(x, fk_vec3_norm(x)));
-    worst = fk_vmax(worst, fk_vmdiff(Rq, fk_mat3_exp(fk_so3_skew(x))));
+    worst = vmax(worst, vmdiff(Rq, fk_mat3_exp(fk_so3_skew(x))));
   }
   r->value = worst;
-  r->tolerance = 64 * FK_VEPS;
-  fk_vjust(r, "64 eps: (23.34) 2 eps per component, x 4 through (23.32) = 8 "
+  r->tolerance = 64 * VEPS;
+  vjust(r, "64 eps: (23.34) 2 eps per component, x 4 through (23.32) = 8 "
               "eps, plus (23.32)'s own 4 eps; the series, |A|_inf <= 4.5, s <= 4 "
               "squarings, 3 (2^4 + 1) = 51 eps: 63 eps");
 }
@@ -33,30 +33,30 @@ static void cor_23_14(const fk_vctx *ctx, fk_vresult *r) {
 /* Section 23.4: at |x| = pi, x and -x give the same rotation (and only
  * there: the map B3(pi) -> SO(3) is otherwise injective, checked by the
  * log round trip exp -> log = identity inside the ball). */
-static void sec_23_4_antipodes(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void sec_23_4_antipodes(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double same = 0.0, round = 0.0;
-  fk_vrng_init(&g, ctx, "Sec 23.4 antipodes");
+  vrng_init(&g, ctx, "Sec 23.4 antipodes");
   for (k = 0; k < ctx->trials; k++) {
-    fk_vec3 u = fk_vrng_unit_vec(&g), x = fk_vrng_vec(&g, 0.0, 3.0);
-    same = fk_vmax(same, fk_vmdiff(fk_so3_exp(fk_vec3_scale(u, FK_PI)),
+    fk_vec3 u = vrng_unit_vec(&g), x = vrng_vec(&g, 0.0, 3.0);
+    same = vmax(same, vmdiff(fk_so3_exp(fk_vec3_scale(u, FK_PI)),
                                    fk_so3_exp(fk_vec3_scale(u, -FK_PI))));
-    round = fk_vmax(round, fk_vec3_dist(fk_so3_log(fk_so3_exp(x)), x));
+    round = vmax(round, fk_vec3_dist(fk_so3_log(fk_so3_exp(x)), x));
   }
-  r->value = fk_vmax(same, round);
-  r->tolerance = 64 * FK_VEPS;
-  fk_vjust(r, "64 eps: exp 8 eps per entry (so3.h) on each side; the log round "
+  r->value = vmax(same, round);
+  r->tolerance = 64 * VEPS;
+  vjust(r, "64 eps: exp 8 eps per entry (so3.h) on each side; the log round "
               "trip for |x| <= 3: log of a rotation within 8 eps is within "
               "8 eps / sin(|x|/2)-ish of x, i.e. 8 eps x (1/sin(1.5) ~ 1) plus "
               "log's own 10 eps, x 3 for |x| ~ 3: 54 eps");
-  fk_vnote(r, "max |exp(pi u) - exp(-pi u)| = %.3g; max |log exp x - x|, |x| <= 3: %.3g",
+  vnote(r, "max |exp(pi u) - exp(-pi u)| = %.3g; max |log exp x - x|, |x| <= 3: %.3g",
            same, round);
 }
 
-const fk_vcheck fk_verify_23_4[] = {
+const vcheck verify_23_4[] = {
     {"Cor 23.14", "R[q] with q from (23.34) equals exp A[x] on B3(pi)", 1, cor_23_14},
     {"Sec 23.4 antipodes", "x, -x give the same rotation iff |x| = pi", 1,
      sec_23_4_antipodes},
 };
-const size_t fk_verify_23_4_n = sizeof fk_verify_23_4 / sizeof fk_verify_23_4[0];
+const size_t verify_23_4_n = sizeof verify_23_4 / sizeof verify_23_4[0];

@@ -26,7 +26,7 @@ static double circle_defect(fk_quat f, int axis) {
   double worst = fabs(fk_quat_norm(f) - 1.0);
   int m;
   for (m = 1; m < 4; m++)
-    if (m != axis) worst = fk_vmax(worst, fabs(comp[m]));
+    if (m != axis) worst = vmax(worst, fabs(comp[m]));
   return worst;
 }
 
@@ -47,7 +47,7 @@ static double circle_defect(fk_quat f, int axis) {
  * climb about the port wing y1 = -e2 by -20 degrees is +20 degrees about
  * +e2, and R_y(20)(-e1) = (-cos 20, 0, sin 20). The roll about the nose
  * leaves it alone, so F3 e1 is the same vector. */
-static void eq_23_40(const fk_vctx *ctx, fk_vresult *r) {
+static void eq_23_40(const vctx *ctx, vresult *r) {
   const double ang[3] = {180 * DEG, -20 * DEG, -30 * DEG};
   const fk_vec3 nose = fk_vec3_make(-cos(20 * DEG), 0.0, sin(20 * DEG));
   fk_quat q1 = fk_quat_from_axis_angle(fk_vec3_make(0, 0, 1), ang[0]), q2, q3;
@@ -61,19 +61,19 @@ static void eq_23_40(const fk_vctx *ctx, fk_vresult *r) {
   q3 = fk_quat_from_axis_angle(x2, ang[2]);
   F3 = fk_quat_to_mat3(fk_quat_mul(q3, fk_quat_mul(q2, q1)));
   E = fk_euler_to_mat3(seq_zyx(), FK_EULER_MOVING, ang);
-  dmat = fk_vmdiff(E, F3);
+  dmat = vmdiff(E, F3);
   lock = fk_euler_from_mat3(seq_zyx(), FK_EULER_MOVING, F3, back);
-  for (i = 0; i < 3; i++) dang = fk_vmax(dang, fabs(remainder(back[i] - ang[i], 2 * FK_PI)));
+  for (i = 0; i < 3; i++) dang = vmax(dang, fabs(remainder(back[i] - ang[i], 2 * FK_PI)));
   if (lock != 0) dang = NAN; /* theta = -20 degrees is far from lock */
-  dnose = fk_vmax(fk_vec3_dist(x2, nose), fk_vec3_dist(fk_mat3_col(F3, 0), nose));
-  r->value = fk_vmax(fk_vmax(dmat, dang), dnose);
-  r->tolerance = 16 * FK_VEPS;
-  fk_vjust(r, "16 eps: each factor from (23.34) 2 eps per component, two "
+  dnose = vmax(fk_vec3_dist(x2, nose), fk_vec3_dist(fk_mat3_col(F3, 0), nose));
+  r->value = vmax(vmax(dmat, dang), dnose);
+  r->tolerance = 16 * VEPS;
+  vjust(r, "16 eps: each factor from (23.34) 2 eps per component, two "
               "quaternion products 2 eps each and R[q] 4 eps per entry: ~10 "
               "eps against fk_euler_to_mat3's ~6 eps per entry; the angles "
               "(cos theta = 0.94, well-conditioned) ~4 eps (euler.h); the "
               "nose two rotations of e1, ~4 eps");
-  fk_vnote(r, "|to_mat3 - built| %.3g, angles back %.3g rad (psi %.17g deg, "
+  vnote(r, "|to_mat3 - built| %.3g, angles back %.3g rad (psi %.17g deg, "
               "theta %.17g, phi %.17g); nose after two rotations (%.6f, %.6f, "
               "%.6f): west, elevation %.6f deg",
            dmat, dang, back[0] / DEG, back[1] / DEG, back[2] / DEG, x2.x, x2.y, x2.z,
@@ -84,66 +84,66 @@ static void eq_23_40(const fk_vctx *ctx, fk_vresult *r) {
  * q3 in U_k (fk_euler_factor_kji); random unit q and LOCK_TRIALS
  * rotations at gimbal lock. Measured: each factor's distance from its
  * circle, and |q3 q2 q1 - q| per component (with the sign of q). */
-static void thm_23_17_i(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void thm_23_17_i(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double circ = 0.0, prod = 0.0;
-  fk_vrng_init(&g, ctx, "Thm 23.17(i)");
+  vrng_init(&g, ctx, "Thm 23.17(i)");
   for (k = 0; k < ctx->trials + LOCK_TRIALS; k++) {
     fk_quat q, f[3];
     if (k < ctx->trials) {
-      q = fk_vrng_unit_quat(&g);
+      q = vrng_unit_quat(&g);
     } else {
       double a[3];
-      a[0] = fk_vrng_uniform(&g, -FK_PI, FK_PI);
+      a[0] = vrng_uniform(&g, -FK_PI, FK_PI);
       a[1] = (k % 2 ? 0.5 : -0.5) * FK_PI;
-      a[2] = fk_vrng_uniform(&g, -FK_PI, FK_PI);
+      a[2] = vrng_uniform(&g, -FK_PI, FK_PI);
       q = fk_euler_to_quat(seq_zyx(), FK_EULER_MOVING, a);
     }
     if (fk_euler_factor_kji(q, f) < 0) {
       r->error = 1;
-      fk_vnote(r, "fk_euler_factor_kji refused a unit quaternion");
+      vnote(r, "fk_euler_factor_kji refused a unit quaternion");
       return;
     }
-    circ = fk_vmax(circ, fk_vmax(fk_vmax(circle_defect(f[0], 1), circle_defect(f[1], 2)),
+    circ = vmax(circ, vmax(vmax(circle_defect(f[0], 1), circle_defect(f[1], 2)),
                                  circle_defect(f[2], 3)));
-    prod = fk_vmax(prod, fk_vqdiff(fk_quat_mul(f[2], fk_quat_mul(f[1], f[0])), q));
+    prod = vmax(prod, vqdiff(fk_quat_mul(f[2], fk_quat_mul(f[1], f[0])), q));
   }
-  r->value = fk_vmax(circ, prod);
-  r->tolerance = 32 * FK_VEPS;
-  fk_vjust(r, "32 eps: the angles reconstruct R to ~10 eps away from lock and "
+  r->value = vmax(circ, prod);
+  r->tolerance = 32 * VEPS;
+  vjust(r, "32 eps: the angles reconstruct R to ~10 eps away from lock and "
               "FK_EULER_LOCK_TOL + 10 eps = 26 eps at it (euler.h); a unit "
               "quaternion moves by about half its rotation's entry error, "
               "<= 13 eps; cos/sin of the half angles 1 eps each; two products "
               "2 eps each: ~18 eps, rounded up");
-  fk_vnote(r, "%zu random unit q + %d at gimbal lock: max distance of a factor "
+  vnote(r, "%zu random unit q + %d at gimbal lock: max distance of a factor "
               "from its circle %.3g, max |q3 q2 q1 - q| %.3g",
            ctx->trials, LOCK_TRIALS, circ, prod);
 }
 
 /* Theorem 23.17 (ii): q = p3 p2 p1 with p1, p3 in U_i and p2 in U_j
  * (fk_euler_factor_iji); random unit q. */
-static void thm_23_17_ii(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void thm_23_17_ii(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double circ = 0.0, prod = 0.0;
-  fk_vrng_init(&g, ctx, "Thm 23.17(ii)");
+  vrng_init(&g, ctx, "Thm 23.17(ii)");
   for (k = 0; k < ctx->trials; k++) {
-    fk_quat q = fk_vrng_unit_quat(&g), p[3];
+    fk_quat q = vrng_unit_quat(&g), p[3];
     if (fk_euler_factor_iji(q, p) < 0) {
       r->error = 1;
-      fk_vnote(r, "fk_euler_factor_iji refused a unit quaternion");
+      vnote(r, "fk_euler_factor_iji refused a unit quaternion");
       return;
     }
-    circ = fk_vmax(circ, fk_vmax(fk_vmax(circle_defect(p[0], 1), circle_defect(p[1], 2)),
+    circ = vmax(circ, vmax(vmax(circle_defect(p[0], 1), circle_defect(p[1], 2)),
                                  circle_defect(p[2], 1)));
-    prod = fk_vmax(prod, fk_vqdiff(fk_quat_mul(p[2], fk_quat_mul(p[1], p[0])), q));
+    prod = vmax(prod, vqdiff(fk_quat_mul(p[2], fk_quat_mul(p[1], p[0])), q));
   }
-  r->value = fk_vmax(circ, prod);
-  r->tolerance = 32 * FK_VEPS;
-  fk_vjust(r, "32 eps: as Thm 23.17(i) (the same decomposition for the proper "
+  r->value = vmax(circ, prod);
+  r->tolerance = 32 * VEPS;
+  vjust(r, "32 eps: as Thm 23.17(i) (the same decomposition for the proper "
               "sequence xyx, whose lock is at sin(beta) = 0)");
-  fk_vnote(r, "max distance of a factor from its circle %.3g, max |p3 p2 p1 - q| %.3g",
+  vnote(r, "max distance of a factor from its circle %.3g, max |p3 p2 p1 - q| %.3g",
            circ, prod);
 }
 
@@ -156,13 +156,13 @@ static void thm_23_17_ii(const fk_vctx *ctx, fk_vresult *r) {
  * ~10 eps sum_k |p_k a^k| <~ 10 eps (1 + |a|)^5 (1 + |v|)^2, so the
  * residual is <~ 10 eps (1 + |a|)(1 + |v|)^2 times a small constant.
  * Each trial's residual is divided by that scale, s = (1 + |a|)(1 + |v|)^2. */
-static void lemma_23_18(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void lemma_23_18(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double worst = 0.0, raw = 0.0, est = 0.0;
-  fk_vrng_init(&g, ctx, "Lemma 23.18");
+  vrng_init(&g, ctx, "Lemma 23.18");
   for (k = 0; k < ctx->trials; k++) {
-    fk_vec3 v = fk_vrng_vec(&g, 0.0, 10.0), im;
+    fk_vec3 v = vrng_vec(&g, 0.0, 10.0), im;
     double abc[3], a, b, c, res, mine, s;
     res = fk_euler_solve_im_ijk(v, abc);
     a = abc[0];
@@ -171,22 +171,22 @@ static void lemma_23_18(const fk_vctx *ctx, fk_vresult *r) {
     im = fk_quat_im(fk_quat_mul(fk_quat_mul(fk_quat_make(a, 1, 0, 0), fk_quat_make(b, 0, 1, 0)),
                                 fk_quat_make(c, 0, 0, 1)));
     mine = fk_vec3_max_abs(fk_vec3_sub(im, v));
-    mine = fk_vmax(mine, fabs(a + b * c - v.x));
-    mine = fk_vmax(mine, fabs(-b + a * c - v.y));
-    mine = fk_vmax(mine, fabs(c + a * b - v.z));
+    mine = vmax(mine, fabs(a + b * c - v.x));
+    mine = vmax(mine, fabs(-b + a * c - v.y));
+    mine = vmax(mine, fabs(c + a * b - v.z));
     s = (1.0 + fabs(a)) * (1.0 + fk_vec3_norm(v)) * (1.0 + fk_vec3_norm(v));
-    worst = fk_vmax(worst, mine / s);
-    raw = fk_vmax(raw, mine);
-    est = fk_vmax(est, fabs(res - fk_vec3_max_abs(fk_vec3_sub(im, v))));
+    worst = vmax(worst, mine / s);
+    raw = vmax(raw, mine);
+    est = vmax(est, fabs(res - fk_vec3_max_abs(fk_vec3_sub(im, v))));
   }
   r->value = worst;
-  r->tolerance = 32 * FK_VEPS;
-  fk_vjust(r, "32 eps per unit of s = (1 + |a|)(1 + |v|)^2: the first equation's "
+  r->tolerance = 32 * VEPS;
+  vjust(r, "32 eps per unit of s = (1 + |a|)(1 + |v|)^2: the first equation's "
               "residual is p(a)/(1 + a^2)^2 with p(a) ~10 eps (1 + |a|)^5 "
               "(1 + |v|)^2 from rounding at a double root, (1 + a^2)^2 >= "
               "(1 + |a|)^4 / 4 gives ~40 eps s at worst; the other two "
               "equations hold to 2 eps of their terms by construction");
-  fk_vnote(r, "|v| <= 10: max raw residual %.3g; the library's own residual "
+  vnote(r, "|v| <= 10: max raw residual %.3g; the library's own residual "
               "estimate matches the fk_quat_mul one to %.3g",
            raw, est);
 }
@@ -202,40 +202,40 @@ static void lemma_23_18(const fk_vctx *ctx, fk_vresult *r) {
  * the random (psi, phi) and theta (at pi/2 and uniform in [-1.4, 1.4]) of
  * |sv0 sv1 sv2 - 2 sqrt(2) |cos theta||; a wrong rank counts as NaN,
  * which fails. */
-static void sec_23_6_gimbal(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void sec_23_6_gimbal(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double worst = 0.0, lock_ratio = 0.0, generic_min = INFINITY;
   int wrong = 0;
-  fk_vrng_init(&g, ctx, "Sec 23.6 gimbal lock");
+  vrng_init(&g, ctx, "Sec 23.6 gimbal lock");
   for (k = 0; k < 2 * ctx->trials; k++) {
     double a[3], sv[3];
     int at_lock = (int)(k % 2 == 0), rank;
-    a[0] = fk_vrng_uniform(&g, -FK_PI, FK_PI);
-    a[1] = at_lock ? 0.5 * FK_PI : fk_vrng_uniform(&g, -1.4, 1.4);
-    a[2] = fk_vrng_uniform(&g, -FK_PI, FK_PI);
+    a[0] = vrng_uniform(&g, -FK_PI, FK_PI);
+    a[1] = at_lock ? 0.5 * FK_PI : vrng_uniform(&g, -1.4, 1.4);
+    a[2] = vrng_uniform(&g, -FK_PI, FK_PI);
     rank = fk_euler_jacobian_rank(seq_zyx(), FK_EULER_MOVING, a, sv);
     if (rank != (at_lock ? 2 : 3)) {
       wrong++;
       worst = NAN;
     }
-    worst = fk_vmax(worst, fabs(sv[0] * sv[1] * sv[2] - 2.0 * sqrt(2.0) * fabs(cos(a[1]))));
-    if (at_lock) lock_ratio = fk_vmax(lock_ratio, sv[2] / sv[0]);
+    worst = vmax(worst, fabs(sv[0] * sv[1] * sv[2] - 2.0 * sqrt(2.0) * fabs(cos(a[1]))));
+    if (at_lock) lock_ratio = vmax(lock_ratio, sv[2] / sv[0]);
     else if (sv[2] / sv[0] < generic_min) generic_min = sv[2] / sv[0];
   }
   r->value = worst;
   r->tolerance = 1e-9;
-  fk_vjust(r, "1e-9: the Jacobian's entries are central differences with "
+  vjust(r, "1e-9: the Jacobian's entries are central differences with "
               "error ~3e-11 (euler.h), so each singular value moves by at most "
               "|dJ|_F <= sqrt(27) 3e-11 = 1.6e-10; the product's derivative is "
               "<= sv0^2 <= 6: ~1e-9");
-  fk_vnote(r, "%zu at theta = pi/2 (rank 2), %zu generic (rank 3); wrong ranks "
+  vnote(r, "%zu at theta = pi/2 (rank 2), %zu generic (rank 3); wrong ranks "
               "%d; smallest/largest singular value: <= %.3g at lock, >= %.3g "
               "generic",
            ctx->trials, ctx->trials, wrong, lock_ratio, generic_min);
 }
 
-const fk_vcheck fk_verify_23_6[] = {
+const vcheck verify_23_6[] = {
     {"(23.40)", "aircraft zyx: moving-axis product, angles back, nose W up 20",
      0, eq_23_40},
     {"Thm 23.17(i)", "unit q = q3 q2 q1, q1 in U_i, q2 in U_j, q3 in U_k", 1, thm_23_17_i},
@@ -244,4 +244,4 @@ const fk_vcheck fk_verify_23_6[] = {
     {"Sec 23.6 gimbal lock", "sigma(psi, pi/2, phi) is a curve: Jacobian rank 2, else 3", 1,
      sec_23_6_gimbal},
 };
-const size_t fk_verify_23_6_n = sizeof fk_verify_23_6 / sizeof fk_verify_23_6[0];
+const size_t verify_23_6_n = sizeof verify_23_6 / sizeof verify_23_6[0];

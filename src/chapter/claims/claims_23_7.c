@@ -30,11 +30,11 @@ static const fk_curve *curve(const char *name, double *params) {
   return c;
 }
 
-static fk_mat3 exact_matrix(const fk_vexact *e) { return fk_mat3_from_cols(e->T, e->N, e->B); }
+static fk_mat3 exact_matrix(const vexact *e) { return fk_mat3_from_cols(e->T, e->N, e->B); }
 
 /* Section 23.7: the helix's frame closes, F(2 pi) = F(0), although the
  * curve does not (it rises 2 pi c). Graded against the closed form
- * (fk_vexact_helix: T, N, B from alpha', alpha'' by hand, Theorem 7.13) at
+ * (vexact_helix: T, N, B from alpha', alpha'' by hand, Theorem 7.13) at
  * both ends, not against the frames' own bars: each end's frame must be
  * within F_tol of it, so also det F = 1 (a frame with det -1, N = T x B,
  * is 2 away from it; its gap F(2 pi) - F(0) would still be ~0), and the
@@ -47,45 +47,45 @@ static fk_mat3 exact_matrix(const fk_vexact *e) { return fk_mat3_from_cols(e->T,
  * lift (cos(t/2) + k sin(t/2)) q(0) ends at -q(0): not null-homotopic. A
  * sampled frame curve (fk_frames_compute) that says otherwise, or whose
  * lift is not defined, makes the value NaN. */
-static void sec_23_7_helix(const fk_vctx *ctx, fk_vresult *r) {
+static void sec_23_7_helix(const vctx *ctx, vresult *r) {
   double p[FK_CURVE_MAX_PARAMS], dist = 0.0, det = 0.0, ftol = 0.0, bar = 0.0, ratio = 0.0;
   const double ends[2] = {0.0, 2 * FK_PI};
   const fk_curve *c = curve("helix", p);
   fk_frenet f[2];
-  fk_vexact e[2];
+  vexact e[2];
   fk_frames fr;
   double gap, closed_gap;
   int i;
   (void)ctx;
   for (i = 0; i < 2; i++) {
-    if (!c || fk_vframe_at(c->alpha, p, ends[i], &f[i]) || fk_vexact_helix(p, ends[i], &e[i])) {
+    if (!c || vframe_at(c->alpha, p, ends[i], &f[i]) || vexact_helix(p, ends[i], &e[i])) {
       r->error = 1;
-      fk_vnote(r, "the helix's frame could not be computed");
+      vnote(r, "the helix's frame could not be computed");
       return;
     }
-    dist = fk_vmax(dist, fk_vframe_dist(&f[i], &e[i]));
-    det = fk_vmax(det, fabs(fk_mat3_det(fk_frenet_matrix(&f[i])) - 1.0));
-    ftol = fk_vmax(ftol, e[i].F_tol + e[i].closed);
-    bar = fk_vmax(bar, fk_vframe_error(&f[i]));
-    ratio = fk_vmax(ratio, fk_vframe_dist(&f[i], &e[i]) / (fk_vframe_error(&f[i]) + e[i].closed));
+    dist = vmax(dist, vframe_dist(&f[i], &e[i]));
+    det = vmax(det, fabs(fk_mat3_det(fk_frenet_matrix(&f[i])) - 1.0));
+    ftol = vmax(ftol, e[i].F_tol + e[i].closed);
+    bar = vmax(bar, vframe_error(&f[i]));
+    ratio = vmax(ratio, vframe_dist(&f[i], &e[i]) / (vframe_error(&f[i]) + e[i].closed));
   }
   gap = fk_mat3_norm(fk_mat3_sub(fk_frenet_matrix(&f[1]), fk_frenet_matrix(&f[0])));
   closed_gap = fk_mat3_norm(fk_mat3_sub(exact_matrix(&e[1]), exact_matrix(&e[0])));
-  r->value = fk_vmax(fk_vmax(gap, dist), det);
+  r->value = vmax(vmax(gap, dist), det);
   r->tolerance = 2.0 * ftol + closed_gap;
-  fk_vjust(r, "2 (F_tol + closed) + the closed forms' gap %.2g: F_tol = %.2g, the a priori "
+  vjust(r, "2 (F_tol + closed) + the closed forms' gap %.2g: F_tol = %.2g, the a priori "
               "error of the order-8 frame (claims.h: |dT| <= 2 r, |dB| <= 4 r sigma, "
               "r = %g, sigma = 1 on the circular helix), closed = %.2g the closed "
               "form's rounding; bounds |F(2pi) - F(0)|, |F - F_closed| and |det F - 1|",
-           closed_gap, e[0].F_tol, FK_VACC_D12, e[0].closed);
-  fk_vbar(r, 2.0 * bar, r->tolerance, fk_vmax(ratio, gap / (2.0 * bar + closed_gap)));
+           closed_gap, e[0].F_tol, VACC_D12, e[0].closed);
+  vbar(r, 2.0 * bar, r->tolerance, vmax(ratio, gap / (2.0 * bar + closed_gap)));
   if (fk_frames_compute(c->alpha, p, 0.0, 2 * FK_PI, 1001, 8, &fr, NULL) != FK_OK) {
     r->value = NAN;
-    fk_vnote(r, "the helix's sampled frames could not be computed");
+    vnote(r, "the helix's sampled frames could not be computed");
   } else {
     fk_closure cl = fk_frames_closure(&fr);
     if (p[0] == p[1] && (!cl.lift_defined || cl.lift_closed)) r->value = NAN;
-    fk_vnote(r, "helix a=%g b=%g c=%g: |F(2pi) - F(0)| = %.3g, max |F - F_closed| = %.3g, "
+    vnote(r, "helix a=%g b=%g c=%g: |F(2pi) - F(0)| = %.3g, max |F - F_closed| = %.3g, "
                 "max |det F - 1| = %.3g; point gap z = %.6g (2 pi c); sampled frame gap "
                 "%.3g; quaternion lift %s",
              p[0], p[1], p[2], gap, dist, det, cl.point_gap.z, cl.frame_gap,
@@ -117,18 +117,18 @@ static void sec_23_7_helix(const fk_vctx *ctx, fk_vresult *r) {
  * adds T_y's and a cancellation factor <= 3: |d - d_exact| / d <= 2e-10;
  * DIST_REL = 1e-9 leaves a factor 5. The library's bars on these are norm
  * bars (|dN| <= |dT| + |dB|, frenet.h), which from derivatives accurate to
- * FK_VACC_D12 componentwise are at most 2 r + 12 r (|ec| <= 36 r t^2,
+ * VACC_D12 componentwise are at most 2 r + 12 r (|ec| <= 36 r t^2,
  * |c| = 6t^2): 14 r, not relative to the 1e-6 distances. */
 #define NEXT_ORDER 0.33
 #define DIST_REL 1e-9
 static double closed_dist(double t, int which_b) {
-  fk_vexact e;
+  vexact e;
   const fk_vec3 N_inf = fk_vec3_make(0, -1, 0), B_inf = fk_vec3_make(1, 0, 0);
-  if (fk_vexact_twisted_cubic(t, &e)) return NAN;
+  if (vexact_twisted_cubic(t, &e)) return NAN;
   return which_b ? fk_vec3_dist(e.B, B_inf) : fk_vec3_dist(e.N, N_inf);
 }
 
-static void eq_23_45(const fk_vctx *ctx, fk_vresult *r) {
+static void eq_23_45(const vctx *ctx, vresult *r) {
   double p[FK_CURVE_MAX_PARAMS];
   const fk_curve *c = curve("twisted_cubic", p);
   const double t[2] = {-LIMIT_T, LIMIT_T}, cN = sqrt(13.0) / 3.0;
@@ -140,29 +140,29 @@ static void eq_23_45(const fk_vctx *ctx, fk_vresult *r) {
   if (!c || fk_limit_table(c->alpha, p, 8, N_inf, B_inf, t, 2, rows) != FK_OK ||
       rows[0].degenerate || rows[1].degenerate) {
     r->error = 1;
-    fk_vnote(r, "fk_limit_table failed");
+    vnote(r, "fk_limit_table failed");
     return;
   }
   for (i = 0; i < 2; i++) {
     double eN = closed_dist(t[i], 0), eB = closed_dist(t[i], 1);
-    worst = fk_vmax(worst, fabs(LIMIT_T * rows[i].dN - cN));
-    worst = fk_vmax(worst, fabs(LIMIT_T * rows[i].dB - 1.0));
-    bar = fk_vmax(bar, LIMIT_T * fk_vmax(rows[i].dN_error, rows[i].dB_error));
+    worst = vmax(worst, fabs(LIMIT_T * rows[i].dN - cN));
+    worst = vmax(worst, fabs(LIMIT_T * rows[i].dB - 1.0));
+    bar = vmax(bar, LIMIT_T * vmax(rows[i].dN_error, rows[i].dB_error));
     /* the closed distances are good to ~4 eps relative */
-    ratio = fk_vmax(ratio, fabs(rows[i].dN - eN) / (rows[i].dN_error + 4 * FK_VEPS * eN));
-    ratio = fk_vmax(ratio, fabs(rows[i].dB - eB) / (rows[i].dB_error + 4 * FK_VEPS * eB));
+    ratio = vmax(ratio, fabs(rows[i].dN - eN) / (rows[i].dN_error + 4 * VEPS * eN));
+    ratio = vmax(ratio, fabs(rows[i].dB - eB) / (rows[i].dB_error + 4 * VEPS * eB));
   }
   r->value = worst;
   r->tolerance = NEXT_ORDER / (LIMIT_T * LIMIT_T) + DIST_REL * cN;
-  fk_vjust(r, "0.33/t^2 + 1e-9 sqrt(13)/3 at |t| = 1e6: the next-order term of "
+  vjust(r, "0.33/t^2 + 1e-9 sqrt(13)/3 at |t| = 1e6: the next-order term of "
               "the series (derived, 23/72 and 73 sqrt13/936) and the distances' "
               "rounding-only error, <= 2e-10 relative (the cubic has no truncation "
               "at order 8; derived in the check), x 5");
-  fk_vbar(r, bar, LIMIT_T * 2.0 * 14.0 * FK_VACC_D12, ratio);
-  fk_vnote(r, "t = -1e6: |N - N_inf| = %.6g, |B - B_inf| = %.6g; t = 1e6: %.6g, %.6g; "
+  vbar(r, bar, LIMIT_T * 2.0 * 14.0 * VACC_D12, ratio);
+  vnote(r, "t = -1e6: |N - N_inf| = %.6g, |B - B_inf| = %.6g; t = 1e6: %.6g, %.6g; "
               "bar limit |t| x 2 x 14 r: the norm bars from derivatives accurate "
               "to r = %g, doubled",
-           rows[0].dN, rows[0].dB, rows[1].dN, rows[1].dB, FK_VACC_D12);
+           rows[0].dN, rows[0].dB, rows[1].dN, rows[1].dB, VACC_D12);
 }
 
 /* Exercise 10 / section 23.7: adjoining F_inf makes t -> F(t), t in R, a
@@ -178,7 +178,7 @@ static void eq_23_45(const fk_vctx *ctx, fk_vresult *r) {
  * loop resolved (steps well inside the pi/2 where the nearer-sign lift is
  * unambiguous). */
 #define LOOP_MAX_STEP (FK_PI / 4)
-static void ex_10(const fk_vctx *ctx, fk_vresult *r) {
+static void ex_10(const vctx *ctx, vresult *r) {
   static const fk_mat3 F_inf = {{{0, 0, 1}, {0, -1, 0}, {1, 0, 0}}}; /* section 23.7 */
   double p[FK_CURVE_MAX_PARAMS], gap = NAN;
   const fk_curve *c = curve("twisted_cubic", p);
@@ -186,14 +186,14 @@ static void ex_10(const fk_vctx *ctx, fk_vresult *r) {
   (void)ctx;
   if (!c || fk_limit_loop_lift(c->alpha, p, 8, F_inf, LOOP_SAMPLES, &closed, &gap) != FK_OK) {
     r->error = 1;
-    fk_vnote(r, "fk_limit_loop_lift failed");
+    vnote(r, "fk_limit_loop_lift failed");
     return;
   }
   r->value = (closed != 0) + !(gap < LOOP_MAX_STEP);
   r->tolerance = 0;
-  fk_vjust(r, "0 (exact): value = [the lift closes, against the derived class: it "
+  vjust(r, "0 (exact): value = [the lift closes, against the derived class: it "
               "ends at -q] + [a step >= pi/4 rad, too coarse for the lift]");
-  fk_vnote(r, "%d samples, largest step %.3g rad; the loop's quaternion lift %s",
+  vnote(r, "%d samples, largest step %.3g rad; the loop's quaternion lift %s",
            LOOP_SAMPLES, gap,
            closed ? "closes: null-homotopic (the derivation says it is not)"
                   : "ends at -q: not null-homotopic in SO(3), as derived");
@@ -221,14 +221,14 @@ static fk_vec3 viviani_B(double t) {
 static double viviani_t(int i) { return 4.0 * FK_PI * (double)i / VIVIANI_SAMPLES; }
 
 /* The rounding of viviani_T: sqrt, cos, sin, a division, ~5 roundings. */
-#define VIVIANI_T_ROUNDING (8 * FK_VEPS)
+#define VIVIANI_T_ROUNDING (8 * VEPS)
 
 /* (23.46) against the library's frames at VIVIANI_SAMPLES points: value
  * = max |T - T_(23.46)|, graded by the a priori accuracy of the order-8
  * frame (claims.h), not by the frame's bar; the bar is reported and tested
  * on its own (honest: the error never exceeds it; informative: below the
  * tolerance). */
-static void eq_23_46(const fk_vctx *ctx, fk_vresult *r) {
+static void eq_23_46(const vctx *ctx, vresult *r) {
   double p[FK_CURVE_MAX_PARAMS], err = 0.0, printed = 0.0, tol = INFINITY;
   double bar = 0.0, ratio = 0.0;
   const fk_curve *c = curve("viviani", p);
@@ -238,28 +238,28 @@ static void eq_23_46(const fk_vctx *ctx, fk_vresult *r) {
   for (i = 0; i < VIVIANI_SAMPLES && c; i++) {
     double t = viviani_t(i), d;
     fk_frenet f;
-    fk_vexact e;
-    if (fk_vframe_at(c->alpha, p, t, &f) || fk_vexact_viviani(1.0, t, &e)) {
+    vexact e;
+    if (vframe_at(c->alpha, p, t, &f) || vexact_viviani(1.0, t, &e)) {
       r->error = 1;
-      fk_vnote(r, "Viviani's frame failed at t = %.17g", t);
+      vnote(r, "Viviani's frame failed at t = %.17g", t);
       return;
     }
     d = fk_vec3_dist(f.T, viviani_T(t, -1.0));
-    err = fk_vmax(err, d);
+    err = vmax(err, d);
     tol = fmin(tol, e.T_tol + VIVIANI_T_ROUNDING);
-    bar = fk_vmax(bar, f.T_error);
-    ratio = fk_vmax(ratio, d / (f.T_error + VIVIANI_T_ROUNDING));
-    printed = fk_vmax(printed, fk_vec3_dist(f.T, viviani_T(t, 1.0)));
+    bar = vmax(bar, f.T_error);
+    ratio = vmax(ratio, d / (f.T_error + VIVIANI_T_ROUNDING));
+    printed = vmax(printed, fk_vec3_dist(f.T, viviani_T(t, 1.0)));
   }
   if (!c) r->error = 1;
   r->value = err;
   r->tolerance = tol;
-  fk_vjust(r, "2 r + 8 eps: the order-8 frame's |dT| <= 2 |e1|/v <= 2 r, r = %g the "
+  vjust(r, "2 r + 8 eps: the order-8 frame's |dT| <= 2 |e1|/v <= 2 r, r = %g the "
               "relative accuracy of alpha' at a balanced step (claims.h), and 8 eps "
               "for (23.46) itself (sqrt, cos, sin, a division: ~5 roundings)",
-           FK_VACC_D12);
-  fk_vbar(r, bar, tol, ratio);
-  fk_vnote(r, "%d samples; closed form with -sin t, the derivative of 1 + cos t: with "
+           VACC_D12);
+  vbar(r, bar, tol, ratio);
+  vnote(r, "%d samples; closed form with -sin t, the derivative of 1 + cos t: with "
               "the chapter's printed +sin t the error would be %.3g", VIVIANI_SAMPLES, printed);
 }
 
@@ -290,7 +290,7 @@ static double circle_spread(const double *x, const double *y, int n, double *cx,
   *cx = -0.5 * sol[0];
   *cy = -0.5 * sol[1];
   *rad = sqrt(*cx * *cx + *cy * *cy - sol[2]);
-  for (i = 0; i < n; i++) spread = fk_vmax(spread, fabs(hypot(x[i] - *cx, y[i] - *cy) - *rad));
+  for (i = 0; i < n; i++) spread = vmax(spread, fabs(hypot(x[i] - *cx, y[i] - *cy) - *rad));
   return spread;
 }
 
@@ -302,7 +302,7 @@ static double circle_spread(const double *x, const double *y, int n, double *cx,
  * sample further from it than the a priori 2 r + 8 eps (see (23.46))
  * makes the value NaN, so a wrong T that happens not to be a circle
  * cannot pass. */
-static void ex_9(const fk_vctx *ctx, fk_vresult *r) {
+static void ex_9(const vctx *ctx, vresult *r) {
   double p[FK_CURVE_MAX_PARAMS], x[VIVIANI_SAMPLES], y[VIVIANI_SAMPLES];
   double xc[VIVIANI_SAMPLES], yc[VIVIANI_SAMPLES], cx, cy, rad, cx2, cy2, rad2, closed;
   double off = 0.0, tol = INFINITY, bar = 0.0;
@@ -312,9 +312,9 @@ static void ex_9(const fk_vctx *ctx, fk_vresult *r) {
   p[0] = 1.0;
   for (i = 0; i < VIVIANI_SAMPLES && c; i++) {
     fk_frenet f;
-    fk_vexact e;
+    vexact e;
     fk_vec3 T = viviani_T(viviani_t(i), -1.0);
-    if (fk_vframe_at(c->alpha, p, viviani_t(i), &f) || fk_vexact_viviani(1.0, viviani_t(i), &e)) {
+    if (vframe_at(c->alpha, p, viviani_t(i), &f) || vexact_viviani(1.0, viviani_t(i), &e)) {
       r->error = 1;
       return;
     }
@@ -322,21 +322,21 @@ static void ex_9(const fk_vctx *ctx, fk_vresult *r) {
     y[i] = f.T.y;
     xc[i] = T.x;
     yc[i] = T.y;
-    off = fk_vmax(off, hypot(f.T.x - T.x, f.T.y - T.y));
+    off = vmax(off, hypot(f.T.x - T.x, f.T.y - T.y));
     tol = fmin(tol, e.T_tol + VIVIANI_T_ROUNDING);
-    bar = fk_vmax(bar, f.T_error);
+    bar = vmax(bar, f.T_error);
   }
   if (!c) r->error = 1;
   r->value = circle_spread(x, y, VIVIANI_SAMPLES, &cx, &cy, &rad);
   if (!(off <= tol)) r->value = NAN;
   closed = circle_spread(xc, yc, VIVIANI_SAMPLES, &cx2, &cy2, &rad2);
   r->tolerance = 1e-3;
-  r->rel = FK_VREL_GE;
-  fk_vjust(r, "must EXCEED 1e-3: for a circle the spread would be the frames' "
+  r->rel = VREL_GE;
+  vjust(r, "must EXCEED 1e-3: for a circle the spread would be the frames' "
               "error (<= 2 r = %.1g a priori, claims.h) plus the fit's rounding "
               "(~1e-15 for unit-size points): 1e-3 is six orders above that; the "
-              "points must be (23.46)'s to 2 r + 8 eps", 2 * FK_VACC_D12);
-  fk_vnote(r, "best-fit circle centre (%.3g, %.3g), radius %.6g; the closed form's "
+              "points must be (23.46)'s to 2 r + 8 eps", 2 * VACC_D12);
+  vnote(r, "best-fit circle centre (%.3g, %.3g), radius %.6g; the closed form's "
               "projection gives spread %.6g; max |T_xy - (23.46)_xy| = %.3g (<= %.2g "
               "required); the library's T bars up to %.2g",
            cx, cy, rad, closed, off, tol, bar);
@@ -348,8 +348,8 @@ static void ex_9(const fk_vctx *ctx, fk_vresult *r) {
  * curve) plus the closed forms' rounding (16 eps: a normalisation and a
  * cross product after ~8 roundings). The bound differs from sample to
  * sample (sigma), so the value is the worst ratio error / bound. */
-#define VIVIANI_NB_ROUNDING (16 * FK_VEPS)
-static void ex_9_nb(const fk_vctx *ctx, fk_vresult *r) {
+#define VIVIANI_NB_ROUNDING (16 * VEPS)
+static void ex_9_nb(const vctx *ctx, vresult *r) {
   double p[FK_CURVE_MAX_PARAMS], worst = 0.0, err = 0.0, bar = 0.0, ratio = 0.0;
   double tlo = INFINITY, thi = 0.0;
   const fk_curve *c = curve("viviani", p);
@@ -359,9 +359,9 @@ static void ex_9_nb(const fk_vctx *ctx, fk_vresult *r) {
   for (i = 0; i < VIVIANI_SAMPLES && c; i++) {
     double t = viviani_t(i), dB, dN, tB, tN;
     fk_frenet f;
-    fk_vexact e;
+    vexact e;
     fk_vec3 B = viviani_B(t), N = fk_vec3_cross(B, viviani_T(t, -1.0));
-    if (fk_vframe_at(c->alpha, p, t, &f) || fk_vexact_viviani(1.0, t, &e)) {
+    if (vframe_at(c->alpha, p, t, &f) || vexact_viviani(1.0, t, &e)) {
       r->error = 1;
       return;
     }
@@ -369,101 +369,101 @@ static void ex_9_nb(const fk_vctx *ctx, fk_vresult *r) {
     dN = fk_vec3_dist(f.N, N);
     tB = e.B_tol + VIVIANI_NB_ROUNDING;
     tN = e.N_tol + VIVIANI_NB_ROUNDING;
-    worst = fk_vmax(worst, fk_vmax(dB / tB, dN / tN));
-    err = fk_vmax(err, fk_vmax(dB, dN));
+    worst = vmax(worst, vmax(dB / tB, dN / tN));
+    err = vmax(err, vmax(dB, dN));
     tlo = fmin(tlo, tB);
     thi = fmax(thi, tN);
-    bar = fk_vmax(bar, fk_vmax(f.B_error / tB, f.N_error / tN));
-    ratio = fk_vmax(ratio, fk_vmax(dB / (f.B_error + VIVIANI_NB_ROUNDING),
+    bar = vmax(bar, vmax(f.B_error / tB, f.N_error / tN));
+    ratio = vmax(ratio, vmax(dB / (f.B_error + VIVIANI_NB_ROUNDING),
                                    dN / (f.N_error + VIVIANI_NB_ROUNDING)));
   }
   if (!c) r->error = 1;
   r->value = worst;
   r->tolerance = 1.0;
-  fk_vjust(r, "value = max over %d samples of |B - B_closed| / (4 r sigma + 16 eps) and "
+  vjust(r, "value = max over %d samples of |B - B_closed| / (4 r sigma + 16 eps) and "
               "|N - N_closed| / (2 r + 4 r sigma + 16 eps), r = %g (claims.h): the a "
               "priori accuracy of the order-8 frame, not its bar", VIVIANI_SAMPLES,
-           FK_VACC_D12);
-  fk_vbar(r, bar, 1.0, ratio);
-  fk_vnote(r, "B = ((3/2) sin s - sin^3 s, -cos^3 s, 1)/|.|, s = t/2, N = B x T; "
+           VACC_D12);
+  vbar(r, bar, 1.0, ratio);
+  vnote(r, "B = ((3/2) sin s - sin^3 s, -cos^3 s, 1)/|.|, s = t/2, N = B x T; "
               "max error %.3g, bounds %.2g..%.2g; bar in units of the bound", err, tlo, thi);
 }
 
 /* ---- Lemma 23.19: rotations of R^4 ------------------------------------ */
 
-static void lemma_23_19(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void lemma_23_19(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double worst = 0.0;
-  fk_vrng_init(&g, ctx, "Lemma 23.19");
+  vrng_init(&g, ctx, "Lemma 23.19");
   for (k = 0; k < ctx->trials; k++) {
-    fk_quat q1 = fk_vrng_unit_quat(&g), q2 = fk_vrng_unit_quat(&g), p = fk_vrng_quat(&g);
+    fk_quat q1 = vrng_unit_quat(&g), q2 = vrng_unit_quat(&g), p = vrng_quat(&g);
     double np = fk_quat_norm(p);
-    if (np > 0) worst = fk_vmax(worst, fabs(fk_quat_norm(fk_so4_apply(q1, q2, p)) - np) / np);
+    if (np > 0) worst = vmax(worst, fabs(fk_quat_norm(fk_so4_apply(q1, q2, p)) - np) / np);
   }
   r->value = worst;
-  r->tolerance = 16 * FK_VEPS;
-  fk_vjust(r, "16 eps relative: two products, 2 eps |.||.| each (4 eps), the "
+  r->tolerance = 16 * VEPS;
+  vjust(r, "16 eps relative: two products, 2 eps |.||.| each (4 eps), the "
               "normalisations of q1, q2 2 eps each, the two norms 2 eps each: "
               "12 eps, rounded up");
 }
 
-static void lemma_23_19_so4(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void lemma_23_19_so4(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double orth = 0.0, det = 0.0;
-  fk_vrng_init(&g, ctx, "Lemma 23.19 (SO(4))");
+  vrng_init(&g, ctx, "Lemma 23.19 (SO(4))");
   for (k = 0; k < ctx->trials; k++) {
-    fk_mat4 M = fk_so4_from_quats(fk_vrng_unit_quat(&g), fk_vrng_unit_quat(&g));
-    orth = fk_vmax(orth, fk_mat4_orth_residual(M));
-    det = fk_vmax(det, fabs(fk_mat4_det(M) - 1.0));
+    fk_mat4 M = fk_so4_from_quats(vrng_unit_quat(&g), vrng_unit_quat(&g));
+    orth = vmax(orth, fk_mat4_orth_residual(M));
+    det = vmax(det, fabs(fk_mat4_det(M) - 1.0));
   }
-  r->value = fk_vmax(orth, det);
-  r->tolerance = 32 * FK_VEPS;
-  fk_vjust(r, "32 eps: entries 6 eps (so4.h); M^T M - I doubles that and adds a "
+  r->value = vmax(orth, det);
+  r->tolerance = 32 * VEPS;
+  vjust(r, "32 eps: entries 6 eps (so4.h); M^T M - I doubles that and adds a "
               "4-term sum (14 eps); det by pivoted elimination of an orthogonal "
               "matrix is backward stable, 4 x 6 eps carried + ~4 eps: 28 eps");
-  fk_vnote(r, "max |M^T M - I| = %.3g, max |det M - 1| = %.3g", orth, det);
+  vnote(r, "max |M^T M - I| = %.3g, max |det M - 1| = %.3g", orth, det);
 }
 
 /* U x U -> SO(4) is a homomorphism -- with the bar: p -> q1 p conj(q2). */
-static void eq_23_47_hom(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void eq_23_47_hom(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double worst = 0.0, unbarred = 0.0;
-  fk_vrng_init(&g, ctx, "(23.47) hom");
+  vrng_init(&g, ctx, "(23.47) hom");
   for (k = 0; k < ctx->trials; k++) {
-    fk_quat q1 = fk_vrng_unit_quat(&g), q2 = fk_vrng_unit_quat(&g);
-    fk_quat r1 = fk_vrng_unit_quat(&g), r2 = fk_vrng_unit_quat(&g);
+    fk_quat q1 = vrng_unit_quat(&g), q2 = vrng_unit_quat(&g);
+    fk_quat r1 = vrng_unit_quat(&g), r2 = vrng_unit_quat(&g);
     fk_mat4 A = fk_so4_from_quats(fk_quat_mul(q1, r1), fk_quat_mul(q2, r2));
     fk_mat4 B = fk_mat4_mul(fk_so4_from_quats(q1, q2), fk_so4_from_quats(r1, r2));
     fk_quat one = fk_quat_make(1, 0, 0, 0);
     int i, j;
     for (i = 0; i < 4; i++)
-      for (j = 0; j < 4; j++) worst = fk_vmax(worst, fabs(A.m[i][j] - B.m[i][j]));
+      for (j = 0; j < 4; j++) worst = vmax(worst, fabs(A.m[i][j] - B.m[i][j]));
     /* the text-extraction reading p -> q1 p q2: (q, q) sends 1 to q^2 */
-    unbarred = fk_vmax(unbarred, fk_quat_norm(fk_quat_sub(
+    unbarred = vmax(unbarred, fk_quat_norm(fk_quat_sub(
                                      fk_quat_mul(fk_quat_mul(q1, one), q1), one)));
   }
   r->value = worst;
-  r->tolerance = 32 * FK_VEPS;
-  fk_vjust(r, "32 eps: each side's entries 6 eps (plus the products q1 r1, "
+  r->tolerance = 32 * VEPS;
+  vjust(r, "32 eps: each side's entries 6 eps (plus the products q1 r1, "
               "q2 r2, 2 eps each, x 2 through the bilinear map), the 4x4 product "
               "2 eps + 2 x 6 carried: 18 + 8 eps, rounded up");
-  fk_vnote(r, "the map is p -> q1 p conj(q2) (the bar over q2 is lost in the "
+  vnote(r, "the map is p -> q1 p conj(q2) (the bar over q2 is lost in the "
               "extracted text); without it (q, q) would move 1 by up to %.3g, "
               "and the statement that (q, q) fixes 1 would fail", unbarred);
 }
 
 /* Exactly two elements of U x U give each rotation: fk_so4_to_quats
  * recovers +-(q1, q2), and (-q1, -q2) gives the same matrix. */
-static void lemma_23_19_two(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void lemma_23_19_two(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double worst = 0.0, neg = 0.0;
-  fk_vrng_init(&g, ctx, "Lemma 23.19 (2:1)");
+  vrng_init(&g, ctx, "Lemma 23.19 (2:1)");
   for (k = 0; k < ctx->trials; k++) {
-    fk_quat q1 = fk_vrng_unit_quat(&g), q2 = fk_vrng_unit_quat(&g), s1, s2;
+    fk_quat q1 = vrng_unit_quat(&g), q2 = vrng_unit_quat(&g), s1, s2;
     fk_mat4 M = fk_so4_from_quats(q1, q2), Mn = fk_so4_from_quats(fk_quat_neg(q1), fk_quat_neg(q2));
     int i, j;
     (void)fk_so4_to_quats(M, &s1, &s2);
@@ -471,45 +471,45 @@ static void lemma_23_19_two(const fk_vctx *ctx, fk_vresult *r) {
       s1 = fk_quat_neg(s1);
       s2 = fk_quat_neg(s2);
     }
-    worst = fk_vmax(worst, fk_vmax(fk_vqdiff(s1, q1), fk_vqdiff(s2, q2)));
+    worst = vmax(worst, vmax(vqdiff(s1, q1), vqdiff(s2, q2)));
     for (i = 0; i < 4; i++)
-      for (j = 0; j < 4; j++) neg = fk_vmax(neg, fabs(M.m[i][j] - Mn.m[i][j]));
+      for (j = 0; j < 4; j++) neg = vmax(neg, fabs(M.m[i][j] - Mn.m[i][j]));
   }
-  r->value = fk_vmax(worst, neg);
-  r->tolerance = 32 * FK_VEPS;
-  fk_vjust(r, "32 eps: M 6 eps per entry; the 3x3 block M(e) conj(r) 2 + 2 x 6 "
+  r->value = vmax(worst, neg);
+  r->tolerance = 32 * VEPS;
+  vjust(r, "32 eps: M 6 eps per entry; the 3x3 block M(e) conj(r) 2 + 2 x 6 "
               "eps, Shepperd's method ~2 eps plus the block's error (quat.h), "
               "q2 = conj(r) q1 another product: ~24 eps. (-q1, -q2) gives M "
               "exactly: the signs cancel in every product");
-  fk_vnote(r, "recovered pair vs +-(q1, q2): %.3g; |M(-q1,-q2) - M(q1,q2)| = %.3g", worst,
+  vnote(r, "recovered pair vs +-(q1, q2): %.3g; |M(-q1,-q2) - M(q1,q2)| = %.3g", worst,
            neg);
 }
 
 /* Elements (q, q) fix 1 and act on Im H as R[q]. */
-static void lemma_23_19_qq(const fk_vctx *ctx, fk_vresult *r) {
-  fk_vrng g;
+static void lemma_23_19_qq(const vctx *ctx, vresult *r) {
+  vrng g;
   size_t k;
   double worst = 0.0;
-  fk_vrng_init(&g, ctx, "Lemma 23.19 (q,q)");
+  vrng_init(&g, ctx, "Lemma 23.19 (q,q)");
   for (k = 0; k < ctx->trials; k++) {
-    fk_quat q = fk_vrng_unit_quat(&g);
+    fk_quat q = vrng_unit_quat(&g);
     fk_mat4 M = fk_so4_from_quats(q, q);
     fk_mat3 R = fk_quat_to_mat3(q);
     int i, j;
     for (i = 0; i < 4; i++) { /* column 0 and row 0 are those of the identity */
-      worst = fk_vmax(worst, fabs(M.m[i][0] - (i == 0)));
-      worst = fk_vmax(worst, fabs(M.m[0][i] - (i == 0)));
+      worst = vmax(worst, fabs(M.m[i][0] - (i == 0)));
+      worst = vmax(worst, fabs(M.m[0][i] - (i == 0)));
     }
     for (i = 0; i < 3; i++)
-      for (j = 0; j < 3; j++) worst = fk_vmax(worst, fabs(M.m[i + 1][j + 1] - R.m[i][j]));
+      for (j = 0; j < 3; j++) worst = vmax(worst, fabs(M.m[i + 1][j + 1] - R.m[i][j]));
   }
   r->value = worst;
-  r->tolerance = 16 * FK_VEPS;
-  fk_vjust(r, "16 eps: M's entries 6 eps (so4.h), R[q]'s 4 eps (quat.h): "
+  r->tolerance = 16 * VEPS;
+  vjust(r, "16 eps: M's entries 6 eps (so4.h), R[q]'s 4 eps (quat.h): "
               "10 eps, rounded up");
 }
 
-const fk_vcheck fk_verify_23_7[] = {
+const vcheck verify_23_7[] = {
     {"Sec 23.7 helix", "the helix's frame closes: F(2 pi) = F(0)", 0, sec_23_7_helix},
     {"(23.45)", "twisted cubic: N -> (0,-1,0), B -> (1,0,0), at rate 1/|t|", 0,
      eq_23_45},
@@ -525,4 +525,4 @@ const fk_vcheck fk_verify_23_7[] = {
      lemma_23_19_two},
     {"Lemma 23.19 (q,q)", "(q, q) fixes 1 and acts on Im H as R[q]", 1, lemma_23_19_qq},
 };
-const size_t fk_verify_23_7_n = sizeof fk_verify_23_7 / sizeof fk_verify_23_7[0];
+const size_t verify_23_7_n = sizeof verify_23_7 / sizeof verify_23_7[0];

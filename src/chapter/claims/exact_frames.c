@@ -6,8 +6,8 @@
 #include "frenetkit/vec3.h"
 #include "claims.h"
 
-int fk_vexact_from(fk_vec3 d1, fk_vec3 d2, fk_vec3 d3, fk_vexact *e) {
-  const double r = FK_VACC_D12, r3 = FK_VACC_D3;
+int vexact_from(fk_vec3 d1, fk_vec3 d2, fk_vec3 d3, vexact *e) {
+  const double r = VACC_D12, r3 = VACC_D3;
   fk_vec3 c = fk_vec3_cross(d1, d2);
   double v = fk_vec3_norm(d1), nc = fk_vec3_norm(c), s;
   e->d1 = d1;
@@ -28,32 +28,32 @@ int fk_vexact_from(fk_vec3 d1, fk_vec3 d2, fk_vec3 d3, fk_vexact *e) {
   e->speed_tol = r * v;
   e->curvature_tol = r * e->curvature * (2.0 * s + 3.0);
   e->torsion_tol = r3 * (1.0 + 2.0 * s) * fk_vec3_norm(d3) / nc + 4.0 * r * s * fabs(e->torsion);
-  e->closed = FK_VACC_CLOSED * (1.0 + s);
+  e->closed = VACC_CLOSED * (1.0 + s);
   return 0;
 }
 
 /* helix[a, b, c](t) = (a cos t, b sin t, c t) */
-int fk_vexact_helix(const double *p, double t, fk_vexact *e) {
+int vexact_helix(const double *p, double t, vexact *e) {
   const double a = p[0], b = p[1], c = p[2], ct = cos(t), st = sin(t);
-  return fk_vexact_from(fk_vec3_make(-a * st, b * ct, c), fk_vec3_make(-a * ct, -b * st, 0.0),
+  return vexact_from(fk_vec3_make(-a * st, b * ct, c), fk_vec3_make(-a * ct, -b * st, 0.0),
                         fk_vec3_make(a * st, -b * ct, 0.0), e);
 }
 
 /* twisted_cubic(t) = (t, t^2, t^3), (23.44) */
-int fk_vexact_twisted_cubic(double t, fk_vexact *e) {
-  return fk_vexact_from(fk_vec3_make(1.0, 2.0 * t, 3.0 * t * t), fk_vec3_make(0.0, 2.0, 6.0 * t),
+int vexact_twisted_cubic(double t, vexact *e) {
+  return vexact_from(fk_vec3_make(1.0, 2.0 * t, 3.0 * t * t), fk_vec3_make(0.0, 2.0, 6.0 * t),
                         fk_vec3_make(0.0, 0.0, 6.0), e);
 }
 
 /* viviani[a](t) = a (1 + cos t, sin t, 2 sin(t/2)) */
-int fk_vexact_viviani(double a, double t, fk_vexact *e) {
+int vexact_viviani(double a, double t, vexact *e) {
   const double ct = cos(t), st = sin(t), ch = cos(0.5 * t), sh = sin(0.5 * t);
-  return fk_vexact_from(fk_vec3_make(-a * st, a * ct, a * ch),
+  return vexact_from(fk_vec3_make(-a * st, a * ct, a * ch),
                         fk_vec3_make(-a * ct, -a * st, -0.5 * a * sh),
                         fk_vec3_make(a * st, -a * ct, -0.25 * a * ch), e);
 }
 
-double fk_vframe_dist(const fk_frenet *f, const fk_vexact *e) {
+double vframe_dist(const fk_frenet *f, const vexact *e) {
   double dT = fk_vec3_dist(f->T, e->T), dN = fk_vec3_dist(f->N, e->N);
   double dB = fk_vec3_dist(f->B, e->B);
   return sqrt(dT * dT + dN * dN + dB * dB);
