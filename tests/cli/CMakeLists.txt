@@ -7,15 +7,9 @@ if(NOT FK_PYTHON3)
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/euler_quat.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/verify.cmake)
-foreach(group usage list bad_input no_partial_output analyze_helix
-              analyze_twisted_cubic analyze_viviani rotation_curve surface regressions threads expr)
-  add_test(NAME cli.${group}
-    COMMAND ${FK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py
-            $<TARGET_FILE:frenetkit_cli> ${group})
-endforeach()
-
-# One script per newer command: tests/cli/test_cmd_<name>.py FRENETKIT, exit
-# status = number of failures.
+# Every CLI test is a script tests/cli/test_cmd_<what>.py FRENETKIT, using
+# clitest.py, registered as cli.<what>; its exit status is its number of
+# failures.
 file(GLOB FK_CLI_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_cmd_*.py)
 foreach(script ${FK_CLI_SCRIPTS})
   get_filename_component(name ${script} NAME_WE)
