@@ -5,17 +5,23 @@ find_program(FK_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT FK_PYTHON3)
   find_program(FK_PYTHON3 python3 REQUIRED)
 endif()
-include(${CMAKE_CURRENT_SOURCE_DIR}/euler_quat.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/verify.cmake)
 # Every CLI test is a script tests/cli/test_cmd_<what>.py FRENETKIT, using
 # clitest.py, registered as cli.<what>; its exit status is its number of
-# failures.
+# failures. A regression's script is named after what it asserts, and its
+# docstring names the bug it guards against.
 file(GLOB FK_CLI_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_cmd_*.py)
 foreach(script ${FK_CLI_SCRIPTS})
   get_filename_component(name ${script} NAME_WE)
   string(REPLACE "test_cmd_" "" name ${name})
   add_test(NAME cli.${name} COMMAND ${FK_PYTHON3} ${script} $<TARGET_FILE:frenetkit_cli>)
 endforeach()
+
+# The derivation of the accuracy `verify` demands of the library's
+# derivatives (FK_VACC_D12, FK_VACC_D3 in src/chapter/claims/claims.h),
+# re-measured: order-8 differences at any balanced step. Not a CLI test (it
+# does not run frenetkit), so not a test_cmd_ script.
+add_test(NAME cli.verify_accuracy_window
+  COMMAND ${FK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/order8_window.py)
 
 # valgrind-clean: no invalid access, no uninitialised read, no leak, on a
 # successful run and on a refused one (not under the sanitizers, which
