@@ -122,7 +122,8 @@ static fk_closure helix_closure(int turns, size_t n, double *want) {
   return cl;
 }
 
-/* Includes the reproducer regression_helix_two_samples_homotopy: analyze
+/* Includes the reproducer of the bug 'helix two samples homotopy' (its CLI
+ * test is tests/cli/test_cmd_analyze_coarse_lift_undecided.py): analyze
  * helix -n 2 said "closes: null-homotopic" (its two frames are equal, a
  * step of 0), where one turn ends at -q and 2 samples cannot tell. */
 static void test_helix_lift_decided(void) {

@@ -17,7 +17,8 @@
  *   sin 30 = 1/2 exactly, g_vertical = |z - T_z T| = cos 30 (the bank
  *   puts up along f_perp), g_lateral = 0: never weightless, within every
  *   comfort limit. Then the reproducer of the sample coaster's sample 133
- *   (regression_coaster_chain_lift_sample_133): one sample's tangent
+ *   (the bug 'coaster chain lift sample 133', whose CLI test is
+ *   tests/cli/test_cmd_ride_chain_lift_g_within_bars.py): one sample's tangent
  *   pitched to 33.1 degrees with the bars the frames gave it there
  *   (tangent_error = frame_error = 1.78, curvature_error 0.048). Its
  *   g_longitudinal is then sin 33.1 = 0.546 and its g_vertical cos 33.1 =

@@ -1,5 +1,12 @@
 #!/usr/bin/python3
-"""regression_helix_two_samples_homotopy: `analyze helix -n 2` reported
+"""analyze decides the homotopy class only where the samples can follow
+the frame: the helix over one turn with n = 2, 3, 4 samples is undecided
+(lift_closed null, and the summary says why), with n = 8 and 100 it is
+decided, ending at -q; the largest turn between samples is 2 pi / (n - 1).
+
+Guards against the bug 'helix two samples homotopy' (formerly
+test_cmd_regression_helix_two_samples_homotopy.py; the core's side is in
+tests/core/test_checks.c): `analyze helix -n 2` reported
 "lift closes: null-homotopic". Over one turn the circular helix's frame is
 F(t) = R_z(t) F(0), so its quaternion lift ends at -q(0) (section 23.7):
 with two samples the frames are equal (a step of 0) while the frame turned
@@ -11,7 +18,7 @@ sqrt(a^2 + c^2) the speed, so by 2 pi / (n - 1) between samples over [0,
 FK_LIFT_TURN_MAX): n = 2, 3, 4 undecided (lift_closed null, the text says
 why), n = 8, 100 decided, ends at -q (lift_closed false).
 
-usage: test_cmd_regression_helix_two_samples_homotopy.py FRENETKIT
+usage: test_cmd_analyze_coarse_lift_undecided.py FRENETKIT   exit status: the number of failures
 """
 import json
 import math
@@ -49,7 +56,7 @@ def main():
             if r["lift_closed"] is not None or want not in out:
                 fail(f"helix -n {n}: lift_closed {r['lift_closed']}, want null and "
                      f"{want!r} in {out!r}")
-    return clitest.report("regression_helix_two_samples_homotopy")
+    return clitest.report("analyze_coarse_lift_undecided")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,13 @@
 #!/usr/bin/python3
-"""regression_coaster_chain_lift_sample_133: `analyze coaster --speed 3
---lift` reported "g longitudinal ... +0.546 g" on the chain lift, whose
-truth is 0.500 g, with a `weightless` flag there and no warning. The cause
+"""The ride report's g on the coaster's chain lift stays within its bars
+of the closed form: every sample's g_longitudinal, the reported maximum
+(0.500 g), no certain weightlessness or comfort excess.
+
+Guards against the bug 'coaster chain lift sample 133' (formerly
+test_cmd_regression_coaster_chain_lift_sample_133.py; the core's side is
+tests/core/test_rider_bars.c): `analyze coaster --speed 3 --lift`
+reported "g longitudinal ... +0.546 g" on the chain lift, whose truth is
+0.500 g, with a `weightless` flag there and no warning. The cause
 is a bad derivative at a join in the core: sample 133 (s = 54.5 m) has its
 tangent pitched 33.1 degrees instead of 30, and a bar of 3.6 g on
 g_vertical (1.78 on T), while the rider gave its g_longitudinal a bar of
@@ -37,7 +43,7 @@ Checks (each against that truth, with the report's own bars):
 Passes today (the bad sample is left out of the extreme, its verdicts only
 possible) and after the core's fix (then nothing is undecided).
 
-usage: test_cmd_regression_coaster_chain_lift_sample_133.py FRENETKIT
+usage: test_cmd_ride_chain_lift_g_within_bars.py FRENETKIT   exit status: the number of failures
 """
 import csv
 import json
@@ -82,7 +88,7 @@ def main():
     rc, out, err = run("analyze", "coaster", "--speed", "3", "--lift", "--csv", "-o", d)
     if rc != 0 or err:
         fail(f"analyze coaster --speed 3 --lift: exit {rc}, stderr {err!r}")
-        return clitest.report("regression_coaster_chain_lift_sample_133")
+        return clitest.report("ride_chain_lift_g_within_bars")
     rep = strict_json(os.path.join(d, "coaster.json"))
     with open(os.path.join(d, "coaster.csv")) as f:
         rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
@@ -137,7 +143,7 @@ def main():
         fail(f"comfort verdict {c['verdict']}: the default ride is within the limits")
     print(f"  max g_longitudinal {m['value']:.6f} +- {m['error']:.2g} at sample {m['sample']} "
           f"(truth {true_max:.6f}), bound {m['bound']}, {len(visible)} samples could move it")
-    return clitest.report("regression_coaster_chain_lift_sample_133")
+    return clitest.report("ride_chain_lift_g_within_bars")
 
 
 if __name__ == "__main__":

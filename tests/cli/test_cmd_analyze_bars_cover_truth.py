@@ -1,7 +1,12 @@
 #!/usr/bin/python3
-"""The reproducers of 'bars that lie', as a user typed them, each against
-its closed form at every sample of the curve file, within that sample's
-own bar, and with the bar small enough to say something:
+"""analyze's curvature and torsion bars cover the truth: each reproducer,
+as a user typed it, against its closed form at every sample of the curve
+file, within that sample's own bar, and with the bar small enough to say
+something (below USEFUL relative), every sample verified.
+
+Guards against the bug 'bars that lie' (formerly
+test_cmd_regression_bars_that_lie.py): reported bars that the true
+error exceeded, and curves refused that have a frame. The reproducers:
 
   regression_helix_shifted_to_1e4: `analyze helix --range 10000:10006.28..`
     said curvature 2.397e-05 (bar 2.7e-06), torsion 0.0048. The helix
@@ -26,7 +31,7 @@ own bar, and with the bar small enough to say something:
 Every sample must also be verified (unverified = 0: these curves are
 smooth), and the bar useful: below USEFUL relative.
 
-usage: test_cmd_regression_bars_that_lie.py FRENETKIT
+usage: test_cmd_analyze_bars_cover_truth.py FRENETKIT   exit status: the number of failures
 """
 import math
 import os
@@ -125,7 +130,7 @@ def main():
           "expr", lambda t: plane_truth(
               t, ((1 - t * t)**-0.5, 2 * t), (t * (1 - t * t)**-1.5, 2 + 0 * t),
               ((1 + 2 * t * t) * (1 - t * t)**-2.5, 0 * t)))
-    return clitest.report("regression_bars_that_lie")
+    return clitest.report("analyze_bars_cover_truth")
 
 
 if __name__ == "__main__":
