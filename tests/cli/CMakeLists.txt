@@ -17,7 +17,7 @@ foreach(script ${FK_CLI_SCRIPTS})
 endforeach()
 
 # The derivation of the accuracy `verify` demands of the library's
-# derivatives (FK_VACC_D12, FK_VACC_D3 in src/chapter/claims/claims.h),
+# derivatives (VACC_D12, VACC_D3 in src/chapter/claims/claims.h),
 # re-measured: order-8 differences at any balanced step. Not a CLI test (it
 # does not run frenetkit), so not a test_cmd_ script.
 add_test(NAME cli.verify_accuracy_window
