@@ -1,6 +1,11 @@
 #include "check.h"
+
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
+
+#include "frenetkit/frames.h"
+#include "frenetkit/threads.h"
 
 #include "frenetkit/vec3.h"
 
@@ -52,4 +57,24 @@ fk_vec3 fk_rng_unit_vec(void) {
   while (!(fk_vec3_norm(v) > 0.1 && fk_vec3_norm(v) <= 1));
   (void)fk_vec3_unit(v, &u);
   return u;
+}
+
+void fk_check_threads_agree(const double *t, const fk_vec3 *p, size_t n,
+                            const struct fk_sample_opts *o) {
+  fk_frames a, b;
+  fk_threads_set(1);
+  CHECK(fk_frames_from_samples(t, p, n, o, &a, NULL) == FK_OK);
+  fk_threads_set(2);
+  CHECK(fk_frames_from_samples(t, p, n, o, &b, NULL) == FK_OK);
+  fk_threads_set(1);
+  const size_t m = a.n < b.n ? a.n : b.n;
+  CHECK(a.n == b.n);
+  CHECK(memcmp(a.point, b.point, m * sizeof *a.point) == 0);
+  CHECK(memcmp(a.curvature, b.curvature, m * sizeof *a.curvature) == 0);
+  CHECK(memcmp(a.torsion_error, b.torsion_error, m * sizeof *a.torsion_error) == 0);
+  CHECK(memcmp(a.quaternion, b.quaternion, m * sizeof *a.quaternion) == 0);
+  CHECK(memcmp(a.arclength, b.arclength, m * sizeof *a.arclength) == 0);
+  CHECK(memcmp(a.degenerate, b.degenerate, m) == 0);
+  fk_frames_free(&a);
+  fk_frames_free(&b);
 }

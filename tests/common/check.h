@@ -4,6 +4,7 @@
  * file, line, the values compared and the tolerance. */
 #ifndef FK_TEST_CHECK_H
 #define FK_TEST_CHECK_H
+#include <stddef.h>
 #include <stdint.h>
 
 #include "frenetkit/types.h"
@@ -23,6 +24,13 @@ void fk_check_rel(const char *file, int line, const char *expr, double got,
   fk_check_near(__FILE__, __LINE__, #got, (got), (want), (tol))
 #define CHECK_REL(got, want, rel) \
   fk_check_rel(__FILE__, __LINE__, #got, (got), (want), (rel))
+
+/* The frames of a sampled track (frames.h) with 1 thread and with 2 are the
+ * same bits: points, curvature, torsion bars, quaternions, arclength and
+ * the degenerate flags (n >= 40000 makes two chunks). CHECKs each. */
+struct fk_sample_opts;
+void fk_check_threads_agree(const double *t, const fk_vec3 *p, size_t n,
+                            const struct fk_sample_opts *o);
 
 /* A reproducible generator (splitmix64) for random tests: the seed is
  * printed by fk_rng_seed so a failure can be replayed. */

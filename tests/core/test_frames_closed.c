@@ -435,20 +435,7 @@ static void test_bad_input(void) {
 static void test_threads(void) {
   track k = make(&TREFOIL, 50000, 0.3, 0.0);
   fk_sample_opts o = opts(8, FK_SAMPLE_WINDOW_NONE, 1, TREFOIL.period);
-  fk_frames a, b;
-  fk_threads_set(1);
-  CHECK(fk_frames_from_samples(k.t, k.p, k.n, &o, &a, NULL) == FK_OK);
-  fk_threads_set(2);
-  CHECK(fk_frames_from_samples(k.t, k.p, k.n, &o, &b, NULL) == FK_OK);
-  fk_threads_set(1);
-  const size_t n = k.n;
-  CHECK(memcmp(a.point, b.point, n * sizeof *a.point) == 0);
-  CHECK(memcmp(a.curvature, b.curvature, n * sizeof *a.curvature) == 0);
-  CHECK(memcmp(a.torsion_error, b.torsion_error, n * sizeof *a.torsion_error) == 0);
-  CHECK(memcmp(a.quaternion, b.quaternion, n * sizeof *a.quaternion) == 0);
-  CHECK(memcmp(a.arclength, b.arclength, n * sizeof *a.arclength) == 0);
-  fk_frames_free(&a);
-  fk_frames_free(&b);
+  fk_check_threads_agree(k.t, k.p, k.n, &o);
   drop(&k);
 }
 

@@ -28,6 +28,7 @@
 
 #include "check.h"
 #include "frenetkit/frames.h"
+#include "frenetkit/quat.h"
 #include "frenetkit/threads.h"
 #include "frenetkit/vec3.h"
 
@@ -404,25 +405,14 @@ static void test_bad_input(void) {
 static void test_threads(void) {
   track k = make(&HELIX_LONG, 50000, 0.3, 0.0, 0);
   fk_sample_opts o = {.order = 8, .half_window = FK_SAMPLE_WINDOW_NONE};
-  fk_frames a, b;
-  fk_threads_set(1);
+  fk_check_threads_agree(k.t, k.p, k.n, &o);
+  /* and the lift is sign-continuous across the chunks' join */
+  fk_frames a;
   CHECK(fk_frames_from_samples(k.t, k.p, k.n, &o, &a, NULL) == FK_OK);
-  fk_threads_set(2);
-  CHECK(fk_frames_from_samples(k.t, k.p, k.n, &o, &b, NULL) == FK_OK);
-  fk_threads_set(1);
-  const size_t n = k.n;
-  CHECK(memcmp(a.point, b.point, n * sizeof *a.point) == 0);
-  CHECK(memcmp(a.curvature, b.curvature, n * sizeof *a.curvature) == 0);
-  CHECK(memcmp(a.torsion_error, b.torsion_error, n * sizeof *a.torsion_error) == 0);
-  CHECK(memcmp(a.quaternion, b.quaternion, n * sizeof *a.quaternion) == 0);
-  CHECK(memcmp(a.arclength, b.arclength, n * sizeof *a.arclength) == 0);
-  CHECK(memcmp(a.degenerate, b.degenerate, n) == 0);
-  for (size_t i = 1; i < n; i++)
+  for (size_t i = 1; i < a.n; i++)
     if (!a.degenerate[i] && !a.degenerate[i - 1])
-      CHECK(a.quaternion[i].a * a.quaternion[i - 1].a + a.quaternion[i].b * a.quaternion[i - 1].b +
-                a.quaternion[i].c * a.quaternion[i - 1].c + a.quaternion[i].d * a.quaternion[i - 1].d >= 0);
+      CHECK(fk_quat_dot(a.quaternion[i], a.quaternion[i - 1]) >= 0);
   fk_frames_free(&a);
-  fk_frames_free(&b);
   drop(&k);
 }
 
