@@ -15,7 +15,7 @@ static fk_vec3 rot_axis(double t, const void *ctx) {
   return fk_vec3_scale(u, t);
 }
 
-const fk_curve fk_rot_axis = {
+const fk_curve fk_rotcurve_axis = {
     .name = "axis",
     .summary = "example (i): alpha(t) = t u, u normalised; gamma = rotation by t "
                "about u, quaternion (23.38)",

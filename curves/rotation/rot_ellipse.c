@@ -11,7 +11,7 @@ static fk_vec3 rot_ellipse(double t, const void *ctx) {
   return (fk_vec3){0.0, FK_PI * p[0] * cos(t), FK_PI * p[1] * sin(t)};
 }
 
-const fk_curve fk_rot_ellipse = {
+const fk_curve fk_rotcurve_ellipse = {
     .name = "ellipse",
     .summary = "(23.39): alpha[a,b](t) = pi (0, a cos t, b sin t), max(a,b) <= 1",
     .nparams = 2,

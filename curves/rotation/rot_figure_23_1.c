@@ -10,7 +10,7 @@ static fk_vec3 rot_figure_23_1(double u, const void *ctx) {
   return (fk_vec3){0.0, 0.9 * cos(u), 0.27 * sin(u)};
 }
 
-const fk_curve fk_rot_figure_23_1 = {
+const fk_curve fk_rotcurve_figure_23_1 = {
     .name = "figure_23_1",
     .summary = "Figure 23.1: gamma(u) = expA[(0, 9/10 cos u, 27/100 sin u)]",
     .nparams = 0,

@@ -21,7 +21,7 @@ static fk_vec3 rot_half_circle(double t, const void *ctx) {
       FK_PI);
 }
 
-const fk_curve fk_rot_half_circle = {
+const fk_curve fk_rotcurve_half_circle = {
     .name = "half_circle",
     .summary = "example (ii): beta(t) = pi (u1 cos(t/2) + u2 sin(t/2)), on S2(pi); "
                "delta = R[u1] gamma",

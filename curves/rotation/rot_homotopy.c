@@ -13,7 +13,7 @@ static fk_vec3 rot_homotopy(double t, const void *ctx) {
   return (fk_vec3){0.0, r * cos(t), r * sin(t)};
 }
 
-const fk_curve fk_rot_homotopy = {
+const fk_curve fk_rotcurve_homotopy = {
     .name = "homotopy",
     .summary = "Figure 23.6: gamma[a] = expA[pi a (0, cos t, sin t)], t in [0, 2 pi]",
     .nparams = 1,

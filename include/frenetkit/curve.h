@@ -61,7 +61,7 @@ int fk_catalog_count(void);
 const fk_curve *fk_catalog_at(int i);
 /* The curve named name among list[0..n), or NULL (also for a NULL list or
  * name): the lookup of both catalogs (fk_catalog_find,
- * fk_rotation_catalog_find in rotation_curve.h). */
+ * fk_rotcurve_catalog_find in rotation_curve.h). */
 const fk_curve *fk_curve_find(const fk_curve *const *list, int n, const char *name);
 int fk_curve_param_index(const fk_curve *c, const char *name);
 /* p[0..nparams-1] = the defaults. */

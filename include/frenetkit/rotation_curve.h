@@ -3,9 +3,9 @@
  * the ball picture B3(pi) and the stereographic picture of S3.
  *
  * Index
- *   const fk_curve *fk_rotation_catalog_find(const char *name);
- *   int             fk_rotation_catalog_count(void);
- *   const fk_curve *fk_rotation_catalog_at(int i);
+ *   const fk_curve *fk_rotcurve_catalog_find(const char *name);
+ *   int             fk_rotcurve_catalog_count(void);
+ *   const fk_curve *fk_rotcurve_catalog_at(int i);
  *   fk_status fk_rotcurve_check_ball(const fk_curve *c, const double *params,
  *                                    double t0, double t1, size_t n,
  *                                    double *max_norm);
@@ -19,18 +19,18 @@
  *   void      fk_rotcurve_free(fk_rotcurve *r);
  *   int       fk_rotcurve_closed(const fk_rotcurve *r, double tol);
  *   int       fk_rotcurve_lift_closed(const fk_rotcurve *r);    (addition)
- *   size_t    fk_rotvec_segments(const fk_vec3 *x, size_t n, size_t *starts,
+ *   size_t    fk_rotcurve_segments(const fk_vec3 *x, size_t n, size_t *starts,
  *                                size_t max_segments);
- *   fk_vec3   fk_stereo_project(fk_quat q, fk_quat pole);
- *   fk_quat   fk_stereo_unproject(fk_vec3 y, fk_quat pole);
- *   fk_quat   fk_stereo_pole_for(const fk_quat *q, size_t n);
+ *   fk_vec3   fk_rotcurve_stereo_project(fk_quat q, fk_quat pole);
+ *   fk_quat   fk_rotcurve_stereo_unproject(fk_vec3 y, fk_quat pole);
+ *   fk_quat   fk_rotcurve_stereo_pole(const fk_quat *q, size_t n);
  *   fk_vec3   fk_rotcurve_column(fk_quat q, int j);
  *
  * A rotation curve is described by the curve alpha in the ball B3(pi) that
  * defines it, as an fk_curve (curve.h): alpha(t) is a rotation vector (axis
  * alpha/|alpha|, angle |alpha| counterclockwise) and gamma(t) = expA[alpha(t)]
  * (so3.h). Each family of the rotation catalog is one file curves/rot_NAME.c
- * defining `const fk_curve fk_rot_NAME`; its ctx is a `const double *` of its
+ * defining `const fk_curve fk_rotcurve_NAME`; its ctx is a `const double *` of its
  * parameters in declaration order, as for the curve catalog. The
  * periodicity fields of those fk_curve describe alpha, as curve.h says; the
  * rotation curve gamma can close sooner (example (i)'s alpha(t) = t u is not
@@ -82,13 +82,13 @@ extern "C" {
 #define FK_BALL_REL_TOL (8.0 * 2.220446049250313e-16)
 
 /* The families, one per curves/rot_NAME.c (also reachable by name). */
-extern const fk_curve fk_rot_axis, fk_rot_half_circle, fk_rot_ellipse,
-    fk_rot_homotopy, fk_rot_figure_23_1;
+extern const fk_curve fk_rotcurve_axis, fk_rotcurve_half_circle, fk_rotcurve_ellipse,
+    fk_rotcurve_homotopy, fk_rotcurve_figure_23_1;
 
 /* The rotation catalog, by name: NULL if no family has that name. */
-const fk_curve *fk_rotation_catalog_find(const char *name);
-int fk_rotation_catalog_count(void);
-const fk_curve *fk_rotation_catalog_at(int i);
+const fk_curve *fk_rotcurve_catalog_find(const char *name);
+int fk_rotcurve_catalog_count(void);
+const fk_curve *fk_rotcurve_catalog_at(int i);
 
 /* Whether alpha = c->alpha (with params, NULL for the defaults) lies in the
  * closed ball B3(pi), as Definition 23.16 requires, on the n samples
@@ -183,7 +183,7 @@ int fk_rotcurve_lift_closed(const fk_rotcurve *r);
  * max_segments of them (starts may be NULL with max_segments 0 to count),
  * and returns the number of pieces, which may exceed max_segments. n = 0:
  * 0 pieces. NaN x: compares false, so no split there. */
-size_t fk_rotvec_segments(const fk_vec3 *x, size_t n, size_t *starts,
+size_t fk_rotcurve_segments(const fk_vec3 *x, size_t n, size_t *starts,
                           size_t max_segments);
 
 /* Stereographic projection of S3 from pole onto the hyperplane pole-perp
@@ -201,14 +201,14 @@ size_t fk_rotvec_segments(const fk_vec3 *x, size_t n, size_t *starts,
  * factor 1/(1 - Re r) (so distances near -pole are halved).
  * q = +pole (the point at infinity): all +inf. q or pole zero or
  * non-finite: all-NaN. Accuracy ~ (4 + 2 |y|) eps relative in |y|. */
-fk_vec3 fk_stereo_project(fk_quat q, fk_quat pole);
+fk_vec3 fk_rotcurve_stereo_project(fk_quat q, fk_quat pole);
 
-/* The inverse: the unit q with fk_stereo_project(q, pole) = y:
+/* The inverse: the unit q with fk_rotcurve_stereo_project(q, pole) = y:
  *     r = ((|y|^2 - 1) + 2 y) / (|y|^2 + 1),   q = pole r
  * (evaluated with 1/|y| when |y| > 1, so huge y give q -> pole without
  * overflow; an infinite component gives pole/|pole|). pole zero or
  * non-finite, or y NaN: all-NaN. */
-fk_quat fk_stereo_unproject(fk_vec3 y, fk_quat pole);
+fk_quat fk_rotcurve_stereo_unproject(fk_vec3 y, fk_quat pole);
 
 /* A pole from which the lift q[0..n-1] looks bounded: the candidate
  * maximising the smallest angle to the (normalised) q_i, among the 120
@@ -222,7 +222,7 @@ fk_quat fk_stereo_unproject(fk_vec3 y, fk_quat pole);
  * Only the q_i count, not -q_i: a lift that ends at -q_0 stays an open
  * curve in the picture, a closed lift a closed one. Non-finite or zero q_i
  * are skipped; n = 0 (or q NULL) gives 1 (the first candidate). */
-fk_quat fk_stereo_pole_for(const fk_quat *q, size_t n);
+fk_quat fk_rotcurve_stereo_pole(const fk_quat *q, size_t n);
 
 /* R[q] e_(j+1), the (j+1)-th column c_(j+1) of (23.32) (section 23.5:
  * the traces on the unit sphere of Figure 23.5), j = 0, 1, 2 as in

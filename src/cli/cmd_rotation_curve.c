@@ -33,8 +33,8 @@ static const char help_tail[] =
     "leaves B3(pi)).\n";
 
 static void list(void) {
-  for (int i = 0; i < fk_rotation_catalog_count(); i++) {
-    const fk_curve *c = fk_rotation_catalog_at(i);
+  for (int i = 0; i < fk_rotcurve_catalog_count(); i++) {
+    const fk_curve *c = fk_rotcurve_catalog_at(i);
     printf("%s\n  %s\n  range %.17g:%.17g\n", c->name, c->summary, c->t0, c->t1);
     for (int k = 0; k < c->nparams; k++)
       printf("  -p %s=%g  %s\n", c->params[k].name, c->params[k].value, c->params[k].doc);
@@ -87,7 +87,7 @@ int cmd_rotation_curve(int argc, char **argv) {
     }
   }
   curve_options o;
-  if (curve_options_init(&o, argc, argv, fk_rotation_catalog_find,
+  if (curve_options_init(&o, argc, argv, fk_rotcurve_catalog_find,
                             "frenetkit rotation-curve --list", 0))
     return CLI_EXIT_USAGE;
   for (int i = 2; i < argc; i++) {

@@ -88,7 +88,7 @@ int cmd_surface(int argc, char **argv) {
     }
     snprintf(label, sizeof label, "%s", named);
   } else {
-    const fk_curve *g = fk_rotation_catalog_find(rot), *b = fk_catalog_find(curve);
+    const fk_curve *g = fk_rotcurve_catalog_find(rot), *b = fk_catalog_find(curve);
     if (!g || !b) {
       message_error("unknown %s '%s'", g ? "curve" : "rotation curve", g ? curve : rot);
       return CLI_EXIT_USAGE;

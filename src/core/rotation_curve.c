@@ -120,7 +120,7 @@ int fk_rotcurve_lift_closed(const fk_rotcurve *r) {
   return fk_lift_closed(r->q[0], r->q[r->n - 1]);
 }
 
-size_t fk_rotvec_segments(const fk_vec3 *x, size_t n, size_t *starts,
+size_t fk_rotcurve_segments(const fk_vec3 *x, size_t n, size_t *starts,
                           size_t max_segments) {
   if (x == NULL || n == 0) return 0;
   size_t count = 1;
@@ -145,7 +145,7 @@ static int relative(fk_quat q, fk_quat pole, fk_quat *r) {
   return 1;
 }
 
-fk_vec3 fk_stereo_project(fk_quat q, fk_quat pole) {
+fk_vec3 fk_rotcurve_stereo_project(fk_quat q, fk_quat pole) {
   fk_quat r;
   if (!relative(q, pole, &r)) return fk_vec3_make(NAN, NAN, NAN);
   fk_vec3 v = fk_quat_im(r);
@@ -158,7 +158,7 @@ fk_vec3 fk_stereo_project(fk_quat q, fk_quat pole) {
   return fk_vec3_scale(v, 1.0 / (1.0 - r.a));
 }
 
-fk_quat fk_stereo_unproject(fk_vec3 y, fk_quat pole) {
+fk_quat fk_rotcurve_stereo_unproject(fk_vec3 y, fk_quat pole) {
   fk_quat pu, r;
   if (!fk_quat_unit(pole, &pu) || isnan(y.x) || isnan(y.y) || isnan(y.z))
     return fk_quat_make(NAN, NAN, NAN, NAN);
@@ -203,7 +203,7 @@ static int icosian(int k, fk_quat *out) {
   return 1;
 }
 
-fk_quat fk_stereo_pole_for(const fk_quat *q, size_t n) {
+fk_quat fk_rotcurve_stereo_pole(const fk_quat *q, size_t n) {
   fk_quat best = fk_quat_make(1, 0, 0, 0);
   if (q == NULL || n == 0) return best;
   double best_worst = INFINITY; /* minimise the largest cos(angle) */

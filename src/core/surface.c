@@ -235,12 +235,12 @@ static fk_vec3 rotated_sine(double u, double v, const void *ctx) {
 }
 
 static int build_figure_23_1(fk_surface *out, size_t nu, size_t nv) {
-  return fk_surface_sample(&fk_rot_figure_23_1, NULL, 0.0, 2.0 * FK_PI, nu, line_x,
+  return fk_surface_sample(&fk_rotcurve_figure_23_1, NULL, 0.0, 2.0 * FK_PI, nu, line_x,
                            NULL, -1.0, 1.0, nv, out);
 }
 
 static int build_figure_23_9(fk_surface *out, size_t nu, size_t nv) {
-  return fk_surface_sample(&fk_rot_figure_23_1, NULL, 0.0, 2.0 * FK_PI, nu,
+  return fk_surface_sample(&fk_rotcurve_figure_23_1, NULL, 0.0, 2.0 * FK_PI, nu,
                            helix_5_10, NULL, -FK_PI / 5.0, FK_PI / 5.0, nv, out);
 }
 

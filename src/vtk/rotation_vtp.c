@@ -117,7 +117,7 @@ fk_vtk_status fk_rotation_write_ball(const fk_vec3 *x, const double *t, size_t n
     free(starts);
     return fk_vtp_fail(NULL, err, errlen, path, "out of memory");
   }
-  size_t pieces = fk_rotvec_segments(x, n, starts, n + 1);
+  size_t pieces = fk_rotcurve_segments(x, n, starts, n + 1);
   for (size_t k = 1; k < pieces; k++) cut[starts[k]] = 1;
   double *xyz = NULL, *tt = NULL;
   fk_vtk_poly *p = n ? lines_poly(n, 1, cut, &xyz, &tt) : NULL;
@@ -178,9 +178,9 @@ fk_vtk_status fk_rotation_write_lift(const fk_quat *q, const double *t, size_t n
   if (xyz && tt) qa = fk_vtk_poly_array_f64(p, "quaternion", 4);
   if (qa) {
     for (size_t k = 0; k < m; k++) lift[k] = q[r.idx[k]];
-    const fk_quat pole = fk_stereo_pole_for(lift, m);
+    const fk_quat pole = fk_rotcurve_stereo_pole(lift, m);
     for (size_t k = 0; k < m; k++) {
-      fk_vec3 y = fk_stereo_project(lift[k], pole);
+      fk_vec3 y = fk_rotcurve_stereo_project(lift[k], pole);
       memcpy(xyz + 3 * k, &y, sizeof y);
       memcpy(qa + 4 * k, &lift[k], sizeof lift[k]);
       tt[k] = t[r.idx[k]];

@@ -22,7 +22,7 @@ static double mat_dist(fk_mat3 A, fk_mat3 B) { return fk_mat3_max_abs(fk_mat3_su
 static fk_rotcurve sample_family(const char *name, const double *params, double t0,
                                  double t1, size_t n) {
   fk_rotcurve r;
-  const fk_curve *c = fk_rotation_catalog_find(name);
+  const fk_curve *c = fk_rotcurve_catalog_find(name);
   CHECK(c != NULL);
   fk_status s = fk_rotcurve_sample_curve(c, params, t0, t1, n, &r);
   CHECK(s == FK_OK);
@@ -30,48 +30,48 @@ static fk_rotcurve sample_family(const char *name, const double *params, double 
 }
 
 static void test_catalog(void) {
-  CHECK(fk_rotation_catalog_count() == 5);
+  CHECK(fk_rotcurve_catalog_count() == 5);
   const char *names[] = {"axis", "half_circle", "ellipse", "homotopy", "figure_23_1"};
   for (int i = 0; i < 5; i++) {
-    const fk_curve *c = fk_rotation_catalog_find(names[i]);
-    CHECK(c != NULL && c == fk_rotation_catalog_at(i) && strcmp(c->name, names[i]) == 0);
+    const fk_curve *c = fk_rotcurve_catalog_find(names[i]);
+    CHECK(c != NULL && c == fk_rotcurve_catalog_at(i) && strcmp(c->name, names[i]) == 0);
     /* every family's default range lies in B3(pi) (Definition 23.16) */
     double m = -1;
     CHECK(fk_rotcurve_check_ball(c, NULL, c->t0, c->t1, 1001, &m) == FK_OK);
     CHECK(m > 0 && m <= FK_PI * (1 + FK_BALL_REL_TOL));
   }
-  CHECK(fk_rotation_catalog_find("nope") == NULL);
-  CHECK(fk_rotation_catalog_find(NULL) == NULL);
-  CHECK(fk_rotation_catalog_at(-1) == NULL && fk_rotation_catalog_at(5) == NULL);
-  CHECK(&fk_rot_axis == fk_rotation_catalog_find("axis"));
+  CHECK(fk_rotcurve_catalog_find("nope") == NULL);
+  CHECK(fk_rotcurve_catalog_find(NULL) == NULL);
+  CHECK(fk_rotcurve_catalog_at(-1) == NULL && fk_rotcurve_catalog_at(5) == NULL);
+  CHECK(&fk_rotcurve_axis == fk_rotcurve_catalog_find("axis"));
 }
 
 static void test_check_ball(void) {
   double m;
   /* (23.39) needs max(a, b) <= 1: a = 1.1 leaves the ball at t = 0 */
   const double out[2] = {1.1, 0.5};
-  CHECK(fk_rotcurve_check_ball(&fk_rot_ellipse, out, -FK_PI, FK_PI, 101, &m) == FK_EINVAL);
+  CHECK(fk_rotcurve_check_ball(&fk_rotcurve_ellipse, out, -FK_PI, FK_PI, 101, &m) == FK_EINVAL);
   CHECK_REL(m, 1.1 * FK_PI, 4 * EPS);
   const double edge[2] = {1.0, 1.0};
-  CHECK(fk_rotcurve_check_ball(&fk_rot_ellipse, edge, -FK_PI, FK_PI, 101, &m) == FK_OK);
+  CHECK(fk_rotcurve_check_ball(&fk_rotcurve_ellipse, edge, -FK_PI, FK_PI, 101, &m) == FK_OK);
   CHECK_REL(m, FK_PI, 4 * EPS);
-  CHECK(fk_rotcurve_check_ball(&fk_rot_figure_23_1, NULL, 0, 2 * FK_PI, 101, &m) == FK_OK);
+  CHECK(fk_rotcurve_check_ball(&fk_rotcurve_figure_23_1, NULL, 0, 2 * FK_PI, 101, &m) == FK_OK);
   CHECK_REL(m, 0.9, 4 * EPS); /* no factor pi in Figure 23.1 */
   /* axis beyond [-pi, pi] leaves the ball */
-  CHECK(fk_rotcurve_check_ball(&fk_rot_axis, NULL, 0, 3.2, 11, &m) == FK_EINVAL);
+  CHECK(fk_rotcurve_check_ball(&fk_rotcurve_axis, NULL, 0, 3.2, 11, &m) == FK_EINVAL);
   /* bad arguments and a zero axis */
   CHECK(fk_rotcurve_check_ball(NULL, NULL, 0, 1, 11, &m) == FK_EINVAL);
-  CHECK(fk_rotcurve_check_ball(&fk_rot_axis, NULL, 1, 1, 11, &m) == FK_EINVAL);
-  CHECK(fk_rotcurve_check_ball(&fk_rot_axis, NULL, 0, 1, 1, &m) == FK_EINVAL);
+  CHECK(fk_rotcurve_check_ball(&fk_rotcurve_axis, NULL, 1, 1, 11, &m) == FK_EINVAL);
+  CHECK(fk_rotcurve_check_ball(&fk_rotcurve_axis, NULL, 0, 1, 1, &m) == FK_EINVAL);
   CHECK(isnan(m));
   const double zero[3] = {0, 0, 0};
-  CHECK(fk_rotcurve_check_ball(&fk_rot_axis, zero, 0, 1, 11, &m) == FK_ENONFINITE);
+  CHECK(fk_rotcurve_check_ball(&fk_rotcurve_axis, zero, 0, 1, 11, &m) == FK_ENONFINITE);
   fk_rotcurve r;
-  CHECK(fk_rotcurve_sample_curve(&fk_rot_axis, zero, 0, 1, 11, &r) == FK_ENONFINITE);
+  CHECK(fk_rotcurve_sample_curve(&fk_rotcurve_axis, zero, 0, 1, 11, &r) == FK_ENONFINITE);
   CHECK(r.n == 0 && r.q == NULL);
-  CHECK(fk_rotcurve_sample_curve(&fk_rot_ellipse, out, 0, 1, 11, &r) == FK_EINVAL);
-  CHECK(fk_rotcurve_sample(fk_rot_axis.alpha, zero, 0, 1, 11, &r) == FK_ENONFINITE);
-  CHECK(fk_rotcurve_sample(fk_rot_axis.alpha, NULL, 0, NAN, 11, &r) == FK_EINVAL);
+  CHECK(fk_rotcurve_sample_curve(&fk_rotcurve_ellipse, out, 0, 1, 11, &r) == FK_EINVAL);
+  CHECK(fk_rotcurve_sample(fk_rotcurve_axis.alpha, zero, 0, 1, 11, &r) == FK_ENONFINITE);
+  CHECK(fk_rotcurve_sample(fk_rotcurve_axis.alpha, NULL, 0, NAN, 11, &r) == FK_EINVAL);
   CHECK(fk_rotcurve_sample(NULL, NULL, 0, 1, 11, &r) == FK_EINVAL);
   fk_rotcurve_free(&r);
   fk_rotcurve_free(NULL);
@@ -104,7 +104,7 @@ static void test_axis(void) {
      * jump; the only identification is at the ends, which is no interior
      * jump either */
     size_t starts[4];
-    CHECK(fk_rotvec_segments(r.x, n, starts, 4) == 1 && starts[0] == 0);
+    CHECK(fk_rotcurve_segments(r.x, n, starts, 4) == 1 && starts[0] == 0);
     CHECK_NEAR(r.max_step_angle, 2 * FK_PI / (double)(n - 1), 1e-12);
     /* columns: c_(j+1) = R[q] e_(j+1), and c1 x c2 = c3 (23.37) */
     for (size_t i = 0; i < n; i += 97) {
@@ -207,7 +207,7 @@ static void test_half_circle(void) {
     CHECK(fk_rotcurve_closed(&r, 1e-14));
     CHECK(!fk_rotcurve_lift_closed(&r)); /* same class as example (i) */
     /* along the boundary sphere: one piece (no antipodal jump anywhere) */
-    CHECK(fk_rotvec_segments(r.x, n, NULL, 0) == 1);
+    CHECK(fk_rotcurve_segments(r.x, n, NULL, 0) == 1);
     fk_rotcurve_free(&r);
   }
 }
@@ -227,7 +227,7 @@ static void test_homotopy_turns(void) {
   CHECK_NEAR(e, 0, 1e-14);
   CHECK(fk_rotcurve_closed(&r, 1e-14));
   CHECK(fk_rotcurve_lift_closed(&r));
-  CHECK(fk_rotvec_segments(r.x, n, NULL, 0) == 1);
+  CHECK(fk_rotcurve_segments(r.x, n, NULL, 0) == 1);
   fk_rotcurve_free(&r);
 
   r = sample_family("homotopy", NULL, 0, FK_PI, n);
@@ -248,7 +248,7 @@ static void test_homotopy_family(void) {
     fk_rotcurve r = sample_family("homotopy", &a, 0, 2 * FK_PI, n);
     CHECK(fk_rotcurve_closed(&r, 1e-14));
     CHECK(fk_rotcurve_lift_closed(&r));
-    CHECK(fk_rotvec_segments(r.x, n, NULL, 0) == 1);
+    CHECK(fk_rotcurve_segments(r.x, n, NULL, 0) == 1);
     if (k > 1) {
       double sup = 0;
       for (size_t i = 0; i < n; i++) {
@@ -274,7 +274,7 @@ static void test_ellipses(void) {
   }
   fk_rotcurve r = sample_family("figure_23_1", NULL, 0, 2 * FK_PI, 801);
   CHECK(fk_rotcurve_closed(&r, 1e-14) && fk_rotcurve_lift_closed(&r));
-  CHECK(fk_rotvec_segments(r.x, r.n, NULL, 0) == 1);
+  CHECK(fk_rotcurve_segments(r.x, r.n, NULL, 0) == 1);
   fk_rotcurve_free(&r);
 }
 
@@ -285,20 +285,20 @@ static void test_segments_crossing(void) {
   const size_t n = 1000; /* t_i = pi would be i = 399.6: not a sample */
   fk_rotcurve r;
   static const double e3[3] = {0, 0, 1};
-  CHECK(fk_rotcurve_sample(fk_rot_axis.alpha, e3, 0, 2.5 * FK_PI, n, &r) == FK_OK);
+  CHECK(fk_rotcurve_sample(fk_rotcurve_axis.alpha, e3, 0, 2.5 * FK_PI, n, &r) == FK_OK);
   size_t starts[3] = {99, 99, 99};
-  CHECK(fk_rotvec_segments(r.x, n, starts, 3) == 2);
+  CHECK(fk_rotcurve_segments(r.x, n, starts, 3) == 2);
   CHECK(starts[0] == 0 && starts[1] == 400 && starts[2] == 99);
   CHECK(r.t[399] < FK_PI && r.t[400] > FK_PI);
   CHECK(fk_vec3_norm(fk_vec3_add(r.x[399], r.x[400])) < 0.02);
   /* max_segments smaller than the count: the count is still returned */
   starts[1] = 99;
-  CHECK(fk_rotvec_segments(r.x, n, starts, 1) == 2 && starts[1] == 99);
-  CHECK(fk_rotvec_segments(r.x, 0, starts, 3) == 0);
+  CHECK(fk_rotcurve_segments(r.x, n, starts, 1) == 2 && starts[1] == 99);
+  CHECK(fk_rotcurve_segments(r.x, 0, starts, 3) == 0);
   fk_rotcurve_free(&r);
   /* three crossings: alpha = t e3 on [0, 6.5 pi] crosses at pi, 3 pi, 5 pi */
-  CHECK(fk_rotcurve_sample(fk_rot_axis.alpha, e3, 0, 6.5 * FK_PI, 3001, &r) == FK_OK);
-  CHECK(fk_rotvec_segments(r.x, r.n, NULL, 0) == 4);
+  CHECK(fk_rotcurve_sample(fk_rotcurve_axis.alpha, e3, 0, 6.5 * FK_PI, 3001, &r) == FK_OK);
+  CHECK(fk_rotcurve_segments(r.x, r.n, NULL, 0) == 4);
   fk_rotcurve_free(&r);
 }
 
@@ -328,29 +328,29 @@ static void test_stereo(void) {
   for (int trial = 0; trial < 200; trial++) {
     fk_quat p = rand_unit_quat(), q = rand_unit_quat();
     /* the antipode of the pole goes to the origin */
-    CHECK_NEAR(fk_vec3_norm(fk_stereo_project(fk_quat_neg(p), p)), 0, 4 * EPS);
+    CHECK_NEAR(fk_vec3_norm(fk_rotcurve_stereo_project(fk_quat_neg(p), p)), 0, 4 * EPS);
     /* round trips */
-    fk_vec3 y = fk_stereo_project(q, p);
-    CHECK_NEAR(quat_dist(fk_stereo_unproject(y, p), q), 0, 1e-14 * (1 + fk_vec3_norm(y)));
+    fk_vec3 y = fk_rotcurve_stereo_project(q, p);
+    CHECK_NEAR(quat_dist(fk_rotcurve_stereo_unproject(y, p), q), 0, 1e-14 * (1 + fk_vec3_norm(y)));
     fk_vec3 z = fk_vec3_scale(fk_rng_unit_vec(), pow(10.0, fk_rng_uniform(-6, 6)));
     /* absolute error ~ eps near the origin (q's rounding), relative
      * ~ eps |z| far out (q - pole ~ 1/|z| carries q's rounding) */
     double zn = fk_vec3_norm(z);
-    CHECK_NEAR(fk_vec3_dist(fk_stereo_project(fk_stereo_unproject(z, p), p), z), 0,
+    CHECK_NEAR(fk_vec3_dist(fk_rotcurve_stereo_project(fk_rotcurve_stereo_unproject(z, p), p), z), 0,
                8 * EPS * (1 + zn) * (1 + zn));
     /* non-unit input is normalised */
-    CHECK_NEAR(fk_vec3_dist(fk_stereo_project(fk_quat_scale(q, 3), fk_quat_scale(p, 0.5)), y),
+    CHECK_NEAR(fk_vec3_dist(fk_rotcurve_stereo_project(fk_quat_scale(q, 3), fk_quat_scale(p, 0.5)), y),
                0, 1e-14 * (1 + fk_vec3_norm(y)) * (1 + fk_vec3_norm(y)));
     /* a point at angle phi from the pole goes to |y| = cot(phi/2) */
     double phi = 2 * atan2(quat_dist(q, p), fk_quat_norm(fk_quat_add(q, p)));
     CHECK_REL(fk_vec3_norm(y), 1 / tan(phi / 2), 1e-13);
     /* a great circle through the pole maps to a line (through the origin) */
     fk_quat w = rand_tangent(p);
-    fk_vec3 dir = fk_stereo_project(w, p); /* s = pi/2: on the unit sphere */
+    fk_vec3 dir = fk_rotcurve_stereo_project(w, p); /* s = pi/2: on the unit sphere */
     CHECK_NEAR(fk_vec3_norm(dir), 1, 1e-14);
     for (int k = 1; k < 12; k++) {
       double s = 0.5 * k;
-      fk_vec3 ys = fk_stereo_project(
+      fk_vec3 ys = fk_rotcurve_stereo_project(
           fk_quat_add(fk_quat_scale(p, cos(s)), fk_quat_scale(w, sin(s))), p);
       CHECK_NEAR(fk_vec3_norm(fk_vec3_cross(ys, dir)), 0, 1e-14 * (1 + fk_vec3_norm(ys)));
       CHECK_REL(fk_vec3_dot(ys, dir), 1 / tan(s / 2), 1e-13);
@@ -364,7 +364,7 @@ static void test_stereo(void) {
     for (int k = 0; k < 2; k++) {
       fk_quat qp = fk_quat_add(fk_quat_scale(q, cos(h)), fk_quat_scale(ts[k], sin(h)));
       fk_quat qm = fk_quat_add(fk_quat_scale(q, cos(h)), fk_quat_scale(ts[k], -sin(h)));
-      d[k] = fk_vec3_scale(fk_vec3_sub(fk_stereo_project(qp, p), fk_stereo_project(qm, p)),
+      d[k] = fk_vec3_scale(fk_vec3_sub(fk_rotcurve_stereo_project(qp, p), fk_rotcurve_stereo_project(qm, p)),
                            0.5 / h);
     }
     double scale = 1 / (1 - fk_quat_dot(q, p));
@@ -378,19 +378,19 @@ static void test_stereo(void) {
   }
   /* pole = 1: y = Im q / (1 - Re q), the basis (i, j, k) */
   fk_quat q = fk_quat_make(0.5, 0.5, -0.5, 0.5);
-  fk_vec3 y = fk_stereo_project(q, fk_quat_make(1, 0, 0, 0));
+  fk_vec3 y = fk_rotcurve_stereo_project(q, fk_quat_make(1, 0, 0, 0));
   CHECK_NEAR(fk_vec3_dist(y, fk_vec3_make(1, -1, 1)), 0, 2 * EPS);
   /* pole = j: basis (j i, j j, j k) = (-k, -1, i) */
-  y = fk_stereo_project(fk_quat_make(0, 0, 0, -1), fk_quat_make(0, 0, 1, 0));
+  y = fk_rotcurve_stereo_project(fk_quat_make(0, 0, 0, -1), fk_quat_make(0, 0, 1, 0));
   CHECK_NEAR(fk_vec3_dist(y, fk_vec3_make(1, 0, 0)), 0, 2 * EPS);
   /* edges: the pole itself is the point at infinity; zero is nothing */
-  y = fk_stereo_project(fk_quat_make(0, 1, 0, 0), fk_quat_make(0, 2, 0, 0));
+  y = fk_rotcurve_stereo_project(fk_quat_make(0, 1, 0, 0), fk_quat_make(0, 2, 0, 0));
   CHECK(isinf(y.x) && y.x > 0 && isinf(y.y) && isinf(y.z));
-  CHECK(isnan(fk_stereo_project(fk_quat_make(0, 0, 0, 0), q).x));
-  CHECK(isnan(fk_stereo_project(q, fk_quat_make(0, 0, 0, 0)).x));
-  CHECK(isnan(fk_stereo_unproject(fk_vec3_make(NAN, 0, 0), q).a));
-  CHECK_NEAR(quat_dist(fk_stereo_unproject(fk_vec3_make(INFINITY, 0, 0), q), q), 0, 0);
-  CHECK_NEAR(quat_dist(fk_stereo_unproject(fk_vec3_make(1e300, 0, 0), q), q), 0, 2 * EPS);
+  CHECK(isnan(fk_rotcurve_stereo_project(fk_quat_make(0, 0, 0, 0), q).x));
+  CHECK(isnan(fk_rotcurve_stereo_project(q, fk_quat_make(0, 0, 0, 0)).x));
+  CHECK(isnan(fk_rotcurve_stereo_unproject(fk_vec3_make(NAN, 0, 0), q).a));
+  CHECK_NEAR(quat_dist(fk_rotcurve_stereo_unproject(fk_vec3_make(INFINITY, 0, 0), q), q), 0, 0);
+  CHECK_NEAR(quat_dist(fk_rotcurve_stereo_unproject(fk_vec3_make(1e300, 0, 0), q), q), 0, 2 * EPS);
 }
 
 /* The smallest angle between pole and the q_i. */
@@ -404,31 +404,31 @@ static double min_angle(fk_quat pole, const fk_quat *q, size_t n) {
 }
 
 static void test_pole(void) {
-  CHECK(quat_dist(fk_stereo_pole_for(NULL, 0), fk_quat_make(1, 0, 0, 0)) == 0);
+  CHECK(quat_dist(fk_rotcurve_stereo_pole(NULL, 0), fk_quat_make(1, 0, 0, 0)) == 0);
   /* a single point: the best of the 600-cell's vertices is within 22.24
    * degrees of its antipode */
   const double deg = FK_PI / 180;
   for (int trial = 0; trial < 200; trial++) {
     fk_quat q = rand_unit_quat();
-    fk_quat p = fk_stereo_pole_for(&q, 1);
+    fk_quat p = fk_rotcurve_stereo_pole(&q, 1);
     CHECK_NEAR(fk_quat_norm(p), 1, 2 * EPS);
     CHECK(min_angle(p, &q, 1) >= (180 - 22.2388) * deg);
   }
   /* a lift that ends at -q_0 (gamma[1] on [0, pi], one turn) shows open, a
    * closed lift (on [0, 2 pi], two turns) closed; both bounded */
   fk_rotcurve r = sample_family("homotopy", NULL, 0, FK_PI, 801);
-  fk_quat p = fk_stereo_pole_for(r.q, r.n);
+  fk_quat p = fk_rotcurve_stereo_pole(r.q, r.n);
   double m = min_angle(p, r.q, r.n);
   CHECK(m > 0.5);
-  fk_vec3 y0 = fk_stereo_project(r.q[0], p), y1 = fk_stereo_project(r.q[r.n - 1], p);
+  fk_vec3 y0 = fk_rotcurve_stereo_project(r.q[0], p), y1 = fk_rotcurve_stereo_project(r.q[r.n - 1], p);
   CHECK(fk_vec3_dist(y0, y1) > 0.5);
   for (size_t i = 0; i < r.n; i++)
-    CHECK(fk_vec3_norm(fk_stereo_project(r.q[i], p)) <= 1 / tan(m / 2) * (1 + 1e-12));
+    CHECK(fk_vec3_norm(fk_rotcurve_stereo_project(r.q[i], p)) <= 1 / tan(m / 2) * (1 + 1e-12));
   fk_rotcurve_free(&r);
   r = sample_family("homotopy", NULL, 0, 2 * FK_PI, 801);
-  p = fk_stereo_pole_for(r.q, r.n);
+  p = fk_rotcurve_stereo_pole(r.q, r.n);
   CHECK(min_angle(p, r.q, r.n) > 0.5);
-  CHECK_NEAR(fk_vec3_dist(fk_stereo_project(r.q[0], p), fk_stereo_project(r.q[r.n - 1], p)),
+  CHECK_NEAR(fk_vec3_dist(fk_rotcurve_stereo_project(r.q[0], p), fk_rotcurve_stereo_project(r.q[r.n - 1], p)),
              0, 1e-13);
   fk_rotcurve_free(&r);
   /* the one-turn lift of example (i), half a great circle from -u to u
@@ -436,7 +436,7 @@ static void test_pole(void) {
    * pi/2 from all of it, so the best candidate is within 22.24 degrees of
    * that: > pi/2 - 0.39 */
   r = sample_family("axis", NULL, -FK_PI, FK_PI, 801);
-  p = fk_stereo_pole_for(r.q, r.n);
+  p = fk_rotcurve_stereo_pole(r.q, r.n);
   CHECK(min_angle(p, r.q, r.n) > 1.0);
   fk_rotcurve_free(&r);
 }
@@ -449,12 +449,12 @@ static void test_pole(void) {
 static void test_regression_boundary_rounding_flips(void) {
   const char *names[] = {"half_circle", "homotopy"};
   for (int k = 0; k < 2; k++) {
-    const fk_curve *c = fk_rotation_catalog_find(names[k]);
+    const fk_curve *c = fk_rotcurve_catalog_find(names[k]);
     fk_rotcurve r = sample_family(names[k], NULL, c->t0, c->t1, 1001);
     int flips = 0;
     for (size_t i = 1; i < r.n; i++) flips += fk_vec3_dot(r.x[i], r.x[i - 1]) <= 0;
     CHECK(flips == 0);
-    CHECK(fk_rotvec_segments(r.x, r.n, NULL, 0) == 1);
+    CHECK(fk_rotcurve_segments(r.x, r.n, NULL, 0) == 1);
     fk_rotcurve_free(&r);
   }
 }

@@ -45,15 +45,15 @@ static fk_vec3 chart_by_matrix(const fk_curve *g, fk_alpha_fn beta, double u, do
 /* The chart as an fk_surface_fn: gamma = Figure 23.1's curve, beta = helix. */
 static fk_vec3 chart_23_9(double u, double v, const void *ctx) {
   (void)ctx;
-  return fk_quat_rotate(fk_so3_exp_quat(fk_rot_figure_23_1.alpha(u, NULL)),
+  return fk_quat_rotate(fk_so3_exp_quat(fk_rotcurve_figure_23_1.alpha(u, NULL)),
                         helix_5_10(v, NULL));
 }
 
 static fk_vec3 chart_23_1(double u, double v) {
-  return chart_by_matrix(&fk_rot_figure_23_1, line_x, u, v);
+  return chart_by_matrix(&fk_rotcurve_figure_23_1, line_x, u, v);
 }
 static fk_vec3 chart_23_9m(double u, double v) {
-  return chart_by_matrix(&fk_rot_figure_23_1, helix_5_10, u, v);
+  return chart_by_matrix(&fk_rotcurve_figure_23_1, helix_5_10, u, v);
 }
 
 static const fk_quat Q23_3 = {0.70710678118654752440, 0, 0.5, 0.5};
@@ -119,7 +119,7 @@ static void gamma_fourier(void) {
   memset(g_im, 0, sizeof g_im);
   for (int m = 0; m < GAMMA_SAMPLES; m++) {
     const double u = 2 * FK_PI * m / GAMMA_SAMPLES;
-    const fk_mat3 G = fk_so3_exp(fk_rot_figure_23_1.alpha(u, NULL));
+    const fk_mat3 G = fk_so3_exp(fk_rotcurve_figure_23_1.alpha(u, NULL));
     for (int n = 0; n <= GAMMA_MODES; n++)
       for (int i = 0; i < 3; i++)
         for (int k = 0; k < 3; k++) {
@@ -179,7 +179,7 @@ static double library_step(fk_alpha_fn f, const void *ctx, double t) {
 typedef struct column_ctx { int k; } column_ctx;
 static fk_vec3 column_curve(double u, const void *ctx) {
   const column_ctx *c = ctx;
-  return fk_rotcurve_column(fk_so3_exp_quat(fk_rot_figure_23_1.alpha(u, NULL)), c->k);
+  return fk_rotcurve_column(fk_so3_exp_quat(fk_rotcurve_figure_23_1.alpha(u, NULL)), c->k);
 }
 static double column_step(double u, int k) {
   const column_ctx c = {k};
@@ -290,16 +290,16 @@ static void test_names(void) {
 static void test_errors(void) {
   fk_surface s;
   const double out[2] = {1.1, 0.5}; /* leaves B3(pi): refused */
-  CHECK(fk_surface_sample(&fk_rot_ellipse, out, -FK_PI, FK_PI, 11, line_x, NULL, -1, 1, 5,
+  CHECK(fk_surface_sample(&fk_rotcurve_ellipse, out, -FK_PI, FK_PI, 11, line_x, NULL, -1, 1, 5,
                           &s) == FK_EINVAL);
   CHECK(s.point == NULL && s.nu == 0);
-  CHECK(fk_surface_sample(&fk_rot_ellipse, NULL, -FK_PI, FK_PI, 11, bad_beta, NULL, -1, 1,
+  CHECK(fk_surface_sample(&fk_rotcurve_ellipse, NULL, -FK_PI, FK_PI, 11, bad_beta, NULL, -1, 1,
                           5, &s) == FK_ENONFINITE);
   CHECK(s.point == NULL);
-  CHECK(fk_surface_sample(&fk_rot_ellipse, NULL, 1, 1, 11, line_x, NULL, -1, 1, 5, &s) ==
+  CHECK(fk_surface_sample(&fk_rotcurve_ellipse, NULL, 1, 1, 11, line_x, NULL, -1, 1, 5, &s) ==
         FK_EINVAL);
   CHECK(fk_surface_sample(NULL, NULL, 0, 1, 11, line_x, NULL, -1, 1, 5, &s) == FK_EINVAL);
-  CHECK(fk_surface_sample(&fk_rot_ellipse, NULL, 0, 1, 11, NULL, NULL, -1, 1, 5, &s) ==
+  CHECK(fk_surface_sample(&fk_rotcurve_ellipse, NULL, 0, 1, 11, NULL, NULL, -1, 1, 5, &s) ==
         FK_EINVAL);
   CHECK(fk_surface_sample_fn(NULL, NULL, 0, 1, 11, -1, 1, 5, &s) == FK_EINVAL);
   fk_surface_free(&s);
@@ -565,12 +565,12 @@ static fk_vec3 scaled_line(double v, const void *ctx) {
 static void test_params(void) {
   fk_surface s;
   const double ab[2] = {0.5, 0.25}, dir[3] = {0, 2, 0};
-  CHECK(fk_surface_sample(&fk_rot_ellipse, ab, -FK_PI, FK_PI, 31, scaled_line, dir, 0, 1, 7,
+  CHECK(fk_surface_sample(&fk_rotcurve_ellipse, ab, -FK_PI, FK_PI, 31, scaled_line, dir, 0, 1, 7,
                           &s) == FK_OK);
   for (size_t j = 0; j < s.nv; j++)
     for (size_t i = 0; i < s.nu; i++) {
       size_t k = fk_surface_index(&s, i, j);
-      fk_vec3 a = fk_rot_ellipse.alpha(s.u[i], ab);
+      fk_vec3 a = fk_rotcurve_ellipse.alpha(s.u[i], ab);
       fk_vec3 want = fk_mat3_mulv(fk_so3_exp(a), fk_vec3_make(0, 2 * s.v[j], 0));
       CHECK_NEAR(fk_vec3_dist(s.point[k], want), 0, 16 * EPS);
       CHECK(s.singular[k] == (j == 0)); /* beta(0) = 0: x_u = 0 */

@@ -26,11 +26,11 @@
  *            order, point arrays t and column (1, 2, 3);
  *   ball     the rotation vectors x_i in B3(pi), one polyline cell per piece
  *            between passages through the boundary sphere to the antipode
- *            (fk_rotvec_segments), point array t;
+ *            (fk_rotcurve_segments), point array t;
  *   sphere   the boundary sphere S2(pi) as a triangulated surface, to show
  *            translucent around the ball curve;
  *   lift     the lift q_i projected stereographically from S3 to R3, from a
- *            pole far from it (fk_stereo_pole_for), so that a lift ending at
+ *            pole far from it (fk_rotcurve_stereo_pole), so that a lift ending at
  *            -q shows as an open curve; point arrays t and quaternion;
  *   frame    the rotating frame, glyph-ready: one vertex per sample at the
  *            origin with point arrays t, e1, e2, e3 (the columns of R[q]) and

@@ -81,7 +81,7 @@ static void prop_23_15(const vctx *ctx, vresult *r) {
  * [t0, t1]; 0 on success, else -1 with r->error set. */
 static int sample(const char *name, const double *p, double t0, double t1, fk_rotcurve *out,
                   vresult *r) {
-  const fk_curve *c = fk_rotation_catalog_find(name);
+  const fk_curve *c = fk_rotcurve_catalog_find(name);
   if (!c || fk_rotcurve_sample_curve(c, p, t0, t1, ROT_SAMPLES, out) != FK_OK) {
     r->error = 1;
     vnote(r, "the rotation catalog's \"%s\" could not be sampled", name);
@@ -243,7 +243,7 @@ static void eq_23_39(const vctx *ctx, vresult *r) {
   vrng_init(&g, ctx, "(23.39)");
   for (k = 0; k <= ctx->trials; k++) {
     double p[2] = {0.9, 0.27}, mx = NAN;
-    const fk_curve *e = fk_rotation_catalog_find("ellipse");
+    const fk_curve *e = fk_rotcurve_catalog_find("ellipse");
     fk_rotcurve c;
     if (k > 0) {
       p[0] = vrng_uniform(&g, 0x1p-20, 1.0);
