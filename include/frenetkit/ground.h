@@ -1,7 +1,7 @@
 /* frenetkit/ground.h -- what a ground vehicle's track (a car, a bike, a
  * train, a runner) says about the trip: speed, grade, the tightest turn and
  * the stops, every value with its error bar, each claim only as far as the
- * bars allow (checks.h, fk_extreme; rider.h, "Verdicts with bars").
+ * bars allow (verdicts.h, fk_extreme; rider.h, "Verdicts with bars").
  *
  * Index
  *   typedef struct fk_ground fk_ground;
@@ -47,7 +47,7 @@
 
 #include <stddef.h>
 
-#include "frenetkit/checks.h"
+#include "frenetkit/verdicts.h"
 #include "frenetkit/frames.h"
 #include "frenetkit/rider.h"
 #include "frenetkit/status.h"

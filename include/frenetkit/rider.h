@@ -155,7 +155,7 @@
  *  factor is exactly 0 (no speed, no friction) takes no part.
  *
  *  Verdicts with bars. No claim of the summary rests on a value whose bar
- *  could overturn it (checks.h, fk_extreme and fk_verdict_beyond):
+ *  could overturn it (verdicts.h, fk_extreme and fk_verdict_beyond):
  *    extremes: the reported maximum of a g component is the sample with
  *      the largest g - e, the value that is certainly reached; the true
  *      maximum over the samples lies in [value - error, bound], bound the
@@ -184,7 +184,7 @@
 
 #include <stddef.h>
 
-#include "frenetkit/checks.h"
+#include "frenetkit/verdicts.h"
 #include "frenetkit/frames.h"
 #include "frenetkit/status.h"
 #include "frenetkit/types.h"
@@ -259,7 +259,7 @@ typedef struct fk_rider_count {
 
 typedef struct fk_rider_summary {
   /* over the samples the train reaches (< stall_sample if stalled); the
-     extremes as fk_extreme (checks.h, "Verdicts with bars" above), sample
+     extremes as fk_extreme (verdicts.h, "Verdicts with bars" above), sample
      = n if none is verified */
   fk_extreme vertical_max, vertical_min;
   fk_extreme lateral_max, lateral_min;

@@ -1,7 +1,7 @@
 /* ground_report.h -- the report's "ground" section: what a ground vehicle's
  * track (a car, a bike, a train, a runner: --vehicle ground, the default on
  * geodetic tracks) says about the trip, every value with its error bar or
- * not at all, each claim only as far as the bars allow (checks.h,
+ * not at all, each claim only as far as the bars allow (verdicts.h,
  * fk_extreme; rider.h, "Verdicts with bars").
  *
  * Index
@@ -34,7 +34,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "frenetkit/checks.h"
+#include "frenetkit/verdicts.h"
 #include "frenetkit/ground.h"
 
 struct rider_cli; /* rider_arrays.h */

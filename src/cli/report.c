@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "args.h"
+#include "frenetkit/verdicts.h"
 #include "json.h"
 
 /* The range of a value with bars over the regular samples: the extremes

@@ -32,6 +32,7 @@
 
 #include "check.h"
 #include "frenetkit/checks.h"
+#include "frenetkit/verdicts.h"
 #include "frenetkit/frames.h"
 #include "frenetkit/rider.h"
 #include "frenetkit/rmf.h"
