@@ -9,7 +9,7 @@
 #include "json.h"
 
 /* The range of a value with bars over the regular samples: the extremes
- * that the bars cannot overturn (checks.h, fk_extreme: min and max are
+ * that the bars cannot overturn (verdicts.h, fk_extreme: min and max are
  * values certainly reached, the true extremes lie within [lo.bound,
  * lo.value + lo.error] and [hi.value - hi.error, hi.bound]), the largest
  * finite bar, and the samples whose bar is not finite (never an extreme). */
