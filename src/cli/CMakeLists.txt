@@ -6,7 +6,7 @@ set_target_properties(frenetkit_cli PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(frenetkit_cli PRIVATE FK_VERSION="${PROJECT_VERSION}")
 target_compile_options(frenetkit_cli PRIVATE ${FK_WARNINGS})
-target_link_libraries(frenetkit_cli PRIVATE frenetkit frenetkit_vtk frenetkit_vtk_files frenetkit_expr
+target_link_libraries(frenetkit_cli PRIVATE frenetkit frenetkit_vtk frenetkit_expr
   frenetkit_io frenetkit_textout frenetkit_claims)
 
 # The scene script's template (scene_template.py), embedded as bytes in a

@@ -66,9 +66,3 @@ target_link_libraries(frenetkit_vtk PRIVATE
 vtk_module_autoinit(TARGETS frenetkit_vtk MODULES
   VTK::CommonCore VTK::CommonDataModel VTK::CommonMisc VTK::IOCore VTK::IOXML)
 
-# The rotation curve's files as the commands write them (rotation_files.h):
-# the command line's, not installed.
-add_library(frenetkit_vtk_files STATIC rotation_files.c)
-target_include_directories(frenetkit_vtk_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(frenetkit_vtk_files PRIVATE ${FK_WARNINGS})
-target_link_libraries(frenetkit_vtk_files PUBLIC frenetkit_vtk frenetkit_textout)
