@@ -6,15 +6,8 @@
 #include "frenetkit/frames.h"
 #include "frenetkit/rmf.h"
 #include "frenetkit/vtk/poly.h"
+#include "report.h" /* rmf_summary */
 
-#define REPORT_INFLECTIONS 64 /* listed in the report; all are counted */
-
-typedef struct rmf_summary {
-  int closed;      /* the tangent returns: a holonomy exists */
-  double holonomy; /* the RMF's closure defect, radians (rmf.h) */
-  size_t ninflections;
-  fk_inflection inflections[REPORT_INFLECTIONS];
-} rmf_summary;
 
 /* Add the point arrays rmf_normal, rmf_binormal (the RMF started from the
  * first regular Frenet normal), twist (the angle from the RMF normal to the

@@ -6,7 +6,7 @@
 #                     and ISO 8601 times (frenetkit/io/iso8601.h), from
 #                     memory and from files. C11.
 #   frenetkit_textout (the command line's, not installed) what the commands
-#                     write and read: CSV tables, JSON values, output sets
+#                     write and read: the analysis report, CSV tables, JSON values, output sets
 #                     committed together, the track input of `track`, and
 #                     the one-line messages of every refusal.
 find_package(PkgConfig REQUIRED)
@@ -29,7 +29,8 @@ target_compile_options(frenetkit_io PRIVATE ${FK_WARNINGS})
 target_link_libraries(frenetkit_io PUBLIC frenetkit)
 target_link_libraries(frenetkit_io PRIVATE PkgConfig::EXPAT)
 
-add_library(frenetkit_textout STATIC csv_table.c g17.c json.c message.c outset.c track_input.c)
+add_library(frenetkit_textout STATIC csv_table.c g17.c json.c message.c outset.c report.c
+            track_input.c)
 target_include_directories(frenetkit_textout PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(frenetkit_textout PRIVATE ${FK_WARNINGS})
 target_link_libraries(frenetkit_textout PUBLIC frenetkit_io frenetkit_vtk frenetkit)

@@ -18,8 +18,8 @@
  * infinity (never in frenetkit's arrays: degenerate samples are 0 and
  * flagged) as printf writes them ("nan", "inf").
  */
-#ifndef CLI_CSV_TABLE_H
-#define CLI_CSV_TABLE_H
+#ifndef IO_CSV_TABLE_H
+#define IO_CSV_TABLE_H
 
 #include "frenetkit/vtk/poly.h"
 

@@ -1,8 +1,8 @@
 /* outset.h -- a set of output files that appear together or not at all.
  * Each file is written to a hidden temporary name in the same folder;
  * commit renames them all, abort removes them. */
-#ifndef CLI_OUTSET_H
-#define CLI_OUTSET_H
+#ifndef IO_OUTSET_H
+#define IO_OUTSET_H
 
 #define OUTSET_MAX 16
 #define OUT_PATH_MAX 4096

@@ -29,8 +29,8 @@
  * Errors: one line on stderr, "FILE:LINE: what is wrong" (the readers'
  * messages: FILE:LINE:COLUMN for XML; "FILE: no track or route points" for
  * a GPX file without any), and -1. */
-#ifndef CLI_TRACK_INPUT_H
-#define CLI_TRACK_INPUT_H
+#ifndef IO_TRACK_INPUT_H
+#define IO_TRACK_INPUT_H
 
 #include <stddef.h>
 

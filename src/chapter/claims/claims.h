@@ -24,8 +24,8 @@
  * and the check's id, so `--only ID` reproduces the same inputs as a full
  * run with the same seed.
  */
-#ifndef CLI_VERIFY_H
-#define CLI_VERIFY_H
+#ifndef CHAPTER_CLAIMS_H
+#define CHAPTER_CLAIMS_H
 
 #include <float.h>
 #include <stddef.h>

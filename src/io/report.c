@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "args.h"
+#include "message.h"
 #include "frenetkit/verdicts.h"
 #include "json.h"
 

@@ -1,15 +1,27 @@
-/* report.h -- what `analyze` found, as DIR/NAME.json and as a summary. */
-#ifndef CLI_REPORT_H
-#define CLI_REPORT_H
+/* report.h -- what an analysis found (analyze, track, geodesic, ...), as
+ * DIR/NAME.json and as a summary; the commands add their own sections. */
+#ifndef IO_REPORT_H
+#define IO_REPORT_H
 
 #include <stdio.h>
 
 #include "frenetkit/checks.h"
 #include "frenetkit/curve.h"
 #include "frenetkit/frames.h"
+#include "frenetkit/rmf.h"
 #include "json.h" /* json_num, json_vec, json_str for section writers */
 #include "outset.h"
-#include "rmf_arrays.h"
+
+/* The rotation-minimising frame's part of the report (rmf_arrays.h fills
+ * it). */
+#define REPORT_INFLECTIONS 64 /* listed in the report; all are counted */
+
+typedef struct rmf_summary {
+  int closed;      /* the tangent returns: a holonomy exists */
+  double holonomy; /* the RMF's closure defect, radians (rmf.h) */
+  size_t ninflections;
+  fk_inflection inflections[REPORT_INFLECTIONS];
+} rmf_summary;
 
 #define LIMIT_ROWS 12 /* t = -10^1..-10^6, 10^1..10^6 */
 
