@@ -11,7 +11,7 @@
 #include "frenetkit/sample_diff.h"
 #include "frenetkit/tube.h"
 #include "frenetkit/vec3.h"
-#include "outset.h"
+#include "output_set.h"
 #include "rotation_files.h"
 #include "scene.h"
 
@@ -113,20 +113,20 @@ static double default_radius(const fk_frames *f) {
 }
 
 /* Stage DIR/BASE + suffix; NULL after a message. */
-static const char *stage(outset *set, const output_options *out, const char *suffix) {
+static const char *stage(output_set *set, const output_options *out, const char *suffix) {
   char file[OUT_PATH_MAX];
   if ((size_t)snprintf(file, sizeof file, "%s%s", out->name, suffix) >= sizeof file) {
     message_error("--name '%s' is too long", out->name);
     return NULL;
   }
-  return outset_add(set, out->dir, file);
+  return output_set_add(set, out->dir, file);
 }
 
 int analysis_write(analysis *a, const output_options *out,
                       const analysis_options *o) {
   fk_frames *f = &a->frames;
   analysis_report *r = &a->report;
-  outset set = {0};
+  output_set set = {0};
   char err[OUT_PATH_MAX + 256];
   int rc = -1;
   r->frames = f;
@@ -134,18 +134,18 @@ int analysis_write(analysis *a, const output_options *out,
   r->rmf = &a->rmf;
   r->nfiles = 0;
   const char *curve_tmp, *tube_tmp, *json_tmp, *csv_tmp = NULL, *scene_tmp;
-  if (outset_prepare_dir(out->dir) || !(curve_tmp = stage(&set, out, ".vtp")) ||
+  if (output_set_prepare_dir(out->dir) || !(curve_tmp = stage(&set, out, ".vtp")) ||
       !(tube_tmp = stage(&set, out, "_tube.vtp")) || !(json_tmp = stage(&set, out, ".json")) ||
       (o->csv && !(csv_tmp = stage(&set, out, ".csv"))) ||
       !(scene_tmp = stage(&set, out, "_scene.py")))
     goto done;
   if (scene_write(scene_tmp, out->name, err, sizeof err)) {
-    outset_error(&set, err);
+    output_set_error(&set, err);
     goto done;
   }
   progress_stage(&a->progress, "writing", 0);
   if (fk_vtk_poly_write(a->poly, curve_tmp, out->compression, 0) != FK_VTK_OK) {
-    outset_error(&set, fk_vtk_poly_error(a->poly));
+    output_set_error(&set, fk_vtk_poly_error(a->poly));
     goto done;
   }
   progress_stage(&a->progress, "writing", 0.3);
@@ -161,7 +161,7 @@ int analysis_write(analysis *a, const output_options *out,
   }
   if (fk_frames_write_tube(&rmf_view, radius, (int)o->tube_sides, tube_tmp, out->compression,
                            err, sizeof err)) {
-    outset_error(&set, err);
+    output_set_error(&set, err);
     goto done;
   }
   progress_stage(&a->progress, "writing", 0.6);
@@ -170,11 +170,11 @@ int analysis_write(analysis *a, const output_options *out,
                               out->compression))
     goto done;
   for (int i = 0; i < set.n; i++) r->files[r->nfiles++] = set.final_path[i];
-  if (report_write_json(r, json_tmp) || outset_commit(&set)) goto done;
+  if (report_write_json(r, json_tmp) || output_set_commit(&set)) goto done;
   progress_done(&a->progress);
   report_print_summary(r, stdout);
   rc = 0;
 done:
-  outset_abort(&set);
+  output_set_abort(&set);
   return rc;
 }

@@ -5,7 +5,7 @@
  * sections, and analysis_write stages and commits the whole set:
  *   DIR/BASE.vtp, DIR/BASE_tube.vtp, DIR/BASE.json, the Frenet rotation
  *   curve's files (rotation_files.h) and, with --csv, DIR/BASE.csv;
- * all or nothing (outset.h).
+ * all or nothing (output_set.h).
  *
  *   analysis a;
  *   analysis_begin(&a, n);                 poly + frames view (a.frames)

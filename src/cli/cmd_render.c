@@ -1,7 +1,7 @@
 /* frenetkit render DIR/NAME: pictures of an analysis's ParaView scene,
  * made by pvbatch running DIR/NAME_scene.py (scene.h) under xvfb-run when
  * there is no display. Every picture is written to a temporary name and
- * renamed when pvbatch has succeeded (outset.h); the movie's frames go to
+ * renamed when pvbatch has succeeded (output_set.h); the movie's frames go to
  * a temporary folder renamed the same way. */
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
@@ -16,7 +16,7 @@
 
 #include "args.h"
 #include "commands.h"
-#include "outset.h"
+#include "output_set.h"
 
 static const char help[] =
     "usage: frenetkit render DIR/NAME [--png FILE] [--size WxH] [--movie [--frames N]]\n"
@@ -232,10 +232,10 @@ int cmd_render(int argc, char **argv) {
     message_error("'%s': path too long", o.target);
     return CLI_EXIT_FAILURE;
   }
-  outset set = {0};
+  output_set set = {0};
   const char *png_tmp, *chart_tmp;
-  if (outset_prepare_dir(png_dir) || !(png_tmp = outset_add(&set, png_dir, png_name)) ||
-      !(chart_tmp = outset_add(&set, dir, chart)))
+  if (output_set_prepare_dir(png_dir) || !(png_tmp = output_set_add(&set, png_dir, png_name)) ||
+      !(chart_tmp = output_set_add(&set, dir, chart)))
     return CLI_EXIT_FAILURE;
   if (o.movie && mkdir(movie_tmp, 0777) != 0) {
     message_error("cannot create '%s': %s", movie_tmp, strerror(errno));
@@ -290,7 +290,7 @@ int cmd_render(int argc, char **argv) {
     goto done;
   }
   int staged = set.n; /* commit empties the set but keeps the names */
-  if (outset_commit(&set)) goto done;
+  if (output_set_commit(&set)) goto done;
   for (int i = 0; i < staged; i++) printf("wrote %s\n", set.final_path[i]);
   if (o.movie) {
     if (rename(movie_tmp, movie) != 0) {
@@ -302,7 +302,7 @@ int cmd_render(int argc, char **argv) {
   printf("rendered %ldx%ld in %.1f s\n", o.width, o.height, took);
   rc = CLI_EXIT_OK;
 done:
-  outset_abort(&set);
+  output_set_abort(&set);
   if (o.movie && rc != CLI_EXIT_OK) remove_movie_dir(movie_tmp);
   return rc;
 }

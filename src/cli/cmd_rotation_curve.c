@@ -10,7 +10,7 @@
 #include "curve_options.h"
 #include "frenetkit/checks.h"
 #include "frenetkit/rotation_curve.h"
-#include "outset.h"
+#include "output_set.h"
 #include "rotation_files.h"
 
 static const char help[] =
@@ -46,7 +46,7 @@ static void list(void) {
 #define CLOSED_TOL 1e-12
 
 static int write_json(const char *path, const curve_options *o, const fk_rotcurve *r,
-                      int closed, int lift_defined, double max_norm, const outset *out) {
+                      int closed, int lift_defined, double max_norm, const output_set *out) {
   FILE *f = fopen(path, "w");
   if (!f) {
     message_error("cannot create '%s': %s", path, strerror(errno));
@@ -118,19 +118,19 @@ int cmd_rotation_curve(int argc, char **argv) {
   /* The lift follows gamma only while consecutive samples turn by less
    * than pi/2; beyond that its class says nothing. */
   const int lift_defined = r.max_step_angle < 0.5 * FK_PI;
-  outset out = {0};
+  output_set out = {0};
   char name[OUT_PATH_MAX];
   const char *json_tmp;
   int rc = CLI_EXIT_FAILURE;
-  if (outset_prepare_dir(o.out.dir) ||
+  if (output_set_prepare_dir(o.out.dir) ||
       write_rotation_files(&out, o.out.dir, o.out.name, r.q, r.t, r.n, o.out.compression))
     goto done;
   snprintf(name, sizeof name, "%s_rotation.json", o.out.name);
-  if (!(json_tmp = outset_add(&out, o.out.dir, name)) ||
+  if (!(json_tmp = output_set_add(&out, o.out.dir, name)) ||
       write_json(json_tmp, &o, &r, closed, lift_defined, max_norm, &out))
     goto done;
   const int nfiles = out.n;
-  if (outset_commit(&out)) goto done;
+  if (output_set_commit(&out)) goto done;
   printf("%s on [%.17g, %.17g]: %zu samples, max |alpha| %.6g\n", o.curve->name, o.t0, o.t1,
          r.n, max_norm);
   if (closed && !lift_defined)
@@ -145,7 +145,7 @@ int cmd_rotation_curve(int argc, char **argv) {
   for (int i = 0; i < nfiles; i++) printf("  wrote %s\n", out.final_path[i]);
   rc = CLI_EXIT_OK;
 done:
-  outset_abort(&out);
+  output_set_abort(&out);
   fk_rotcurve_free(&r);
   return rc;
 }

@@ -7,7 +7,7 @@
 #include "frenetkit/rotation_curve.h"
 #include "frenetkit/vtk/rotation_vtp.h"
 #include "frenetkit/surface.h"
-#include "outset.h"
+#include "output_set.h"
 #include "output_options.h"
 
 static const char help[] =
@@ -103,21 +103,21 @@ int cmd_surface(int argc, char **argv) {
     message_error("%s: %s", label, fk_status_str(st));
     return CLI_EXIT_FAILURE;
   }
-  outset out = {0};
+  output_set out = {0};
   char file[OUT_PATH_MAX], err[OUT_PATH_MAX + 256];
   snprintf(file, sizeof file, "%s_surface.vtp", o.name ? o.name : label);
   const char *tmp;
   int rc = CLI_EXIT_FAILURE;
-  if (outset_prepare_dir(o.dir) || !(tmp = outset_add(&out, o.dir, file))) goto done;
+  if (output_set_prepare_dir(o.dir) || !(tmp = output_set_add(&out, o.dir, file))) goto done;
   if (fk_surface_write(&s, tmp, o.compression, err, sizeof err) != FK_VTK_OK) {
-    outset_error(&out, err);
+    output_set_error(&out, err);
     goto done;
   }
-  if (outset_commit(&out)) goto done;
+  if (output_set_commit(&out)) goto done;
   printf("%s: %zu x %zu samples\n  wrote %s/%s\n", label, nu, nv, o.dir, file);
   rc = CLI_EXIT_OK;
 done:
-  outset_abort(&out);
+  output_set_abort(&out);
   fk_surface_free(&s);
   return rc;
 }

@@ -708,7 +708,7 @@ int cmd_track(int argc, char **argv) {
   }
   for (size_t k = 0; k < nc; k++)
     if (analyse(&cs[k], enu, min_points)) goto done;
-  /* Each curve's set is all or nothing (outset.h); a write that fails
+  /* Each curve's set is all or nothing (output_set.h); a write that fails
    * after an earlier curve was written leaves that one, named on stdout. */
   for (size_t k = 0; k < nc; k++)
     if (analysis_write(&cs[k].a, &cs[k].out, &o.a)) goto done;

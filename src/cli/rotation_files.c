@@ -20,7 +20,7 @@ static int write_empty(const char *path, fk_vtk_compression c, char *err, size_t
   return 0;
 }
 
-int write_rotation_files(outset *o, const char *dir, const char *base,
+int write_rotation_files(output_set *o, const char *dir, const char *base,
                             const fk_quat *q, const double *t, size_t n,
                             fk_vtk_compression c) {
   static const char *const suffix[] = {"columns", "ball", "sphere", "lift", "frame"};
@@ -28,7 +28,7 @@ int write_rotation_files(outset *o, const char *dir, const char *base,
   char name[OUT_PATH_MAX], err[OUT_PATH_MAX + 256];
   for (int k = 0; k < 5; k++) {
     snprintf(name, sizeof name, "%s_%s.vtp", base, suffix[k]);
-    if (!(tmp[k] = outset_add(o, dir, name))) return -1;
+    if (!(tmp[k] = output_set_add(o, dir, name))) return -1;
   }
   /* The ball takes the rotation vectors of the samples that have one. */
   fk_vec3 *x = malloc((n ? n : 1) * sizeof *x);
@@ -47,7 +47,7 @@ int write_rotation_files(outset *o, const char *dir, const char *base,
     for (int k = 0; k < 5; k++)
       if (k == 2 ? fk_rotation_write_sphere(FK_PI, tmp[2], c, err, sizeof err) != FK_VTK_OK
                  : write_empty(tmp[k], c, err, sizeof err) != 0) {
-        outset_error(o, err);
+        output_set_error(o, err);
         return -1;
       }
     return 0;
@@ -59,6 +59,6 @@ int write_rotation_files(outset *o, const char *dir, const char *base,
         fk_rotation_write_frame(q, t, n, tmp[4], c, err, sizeof err);
   free(x);
   free(tx);
-  if (bad) outset_error(o, err);
+  if (bad) output_set_error(o, err);
   return bad ? -1 : 0;
 }

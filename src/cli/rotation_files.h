@@ -7,7 +7,7 @@
 
 #include "frenetkit/types.h"
 #include "frenetkit/vtk/poly_write.h"
-#include "outset.h"
+#include "output_set.h"
 
 /* Stage DIR/BASE_columns.vtp, _ball.vtp, _sphere.vtp, _lift.vtp and
  * _frame.vtp in o, from the sign-continuous quaternions q (0 where there is
@@ -15,7 +15,7 @@
  * Frenet frame anywhere) the columns, ball, lift and frame files are
  * written empty (no points), so the set is whole and replaces an older
  * one. Returns 0, or -1 with a message. */
-int write_rotation_files(outset *o, const char *dir, const char *base,
+int write_rotation_files(output_set *o, const char *dir, const char *base,
                             const fk_quat *q, const double *t, size_t n,
                             fk_vtk_compression c);
 

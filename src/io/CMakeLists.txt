@@ -29,7 +29,7 @@ target_compile_options(frenetkit_io PRIVATE ${FK_WARNINGS})
 target_link_libraries(frenetkit_io PUBLIC frenetkit)
 target_link_libraries(frenetkit_io PRIVATE PkgConfig::EXPAT)
 
-add_library(frenetkit_textout STATIC csv_table.c g17.c json.c message.c outset.c report.c
+add_library(frenetkit_textout STATIC csv_table.c g17.c json.c message.c output_set.c report.c
             track_input.c)
 target_include_directories(frenetkit_textout PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(frenetkit_textout PRIVATE ${FK_WARNINGS})

@@ -24,11 +24,11 @@
 #include "frenetkit/vtk/poly.h"
 
 /* Write curve's points and point arrays to path (created or truncated;
- * in the CLI a staged temporary name from outset.h, which the caller
+ * in the CLI a staged temporary name from output_set.h, which the caller
  * renames). Returns 0, or -1 after a message through message_error naming
  * path and the reason (no points; cannot create; a write error such as a
  * full disk, found at the latest when the file is closed). On failure a
- * partial file may remain at path: the caller's outset_abort removes
+ * partial file may remain at path: the caller's output_set_abort removes
  * it. Time: 1.7 s CPU for 10^6 rows of 41 columns (38 Float64, 765 MB)
  * on the project's shared machine under load; g17_format (g17.h) takes 33
  * ns a value where printf's "%.17g" takes 225 ns (6.7x, same run), which

@@ -10,7 +10,7 @@
 #include "frenetkit/frames.h"
 #include "frenetkit/rmf.h"
 #include "json.h" /* json_num, json_vec, json_str for section writers */
-#include "outset.h"
+#include "output_set.h"
 
 /* The rotation-minimising frame's part of the report (rmf_arrays.h fills
  * it). */
@@ -50,7 +50,7 @@ typedef struct analysis_report {
   int nsections;
   report_section sections[REPORT_SECTIONS];
   int nfiles;
-  const char *files[OUTSET_MAX];
+  const char *files[OUTPUT_SET_MAX];
 } analysis_report;
 
 /* Append a section; -1 after a message if there are REPORT_SECTIONS. */

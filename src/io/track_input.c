@@ -11,7 +11,7 @@
 #include <unistd.h>
 
 #include "message.h"
-#include "outset.h"
+#include "output_set.h"
 
 enum { ERR_LEN = OUT_PATH_MAX + 512 };
 

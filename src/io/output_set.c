@@ -1,5 +1,5 @@
 #define _POSIX_C_SOURCE 200809L
-#include "outset.h"
+#include "output_set.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -9,7 +9,7 @@
 
 #include "message.h"
 
-int outset_prepare_dir(const char *dir) {
+int output_set_prepare_dir(const char *dir) {
   char path[OUT_PATH_MAX];
   if (!*dir) {
     message_error("output folder '' is empty");
@@ -45,8 +45,8 @@ int outset_prepare_dir(const char *dir) {
   return 0;
 }
 
-const char *outset_add(outset *o, const char *dir, const char *file) {
-  if (o->n == OUTSET_MAX) {
+const char *output_set_add(output_set *o, const char *dir, const char *file) {
+  if (o->n == OUTPUT_SET_MAX) {
     message_error("too many output files");
     return NULL;
   }
@@ -61,14 +61,14 @@ const char *outset_add(outset *o, const char *dir, const char *file) {
   return o->temp_path[i];
 }
 
-int outset_commit(outset *o) {
+int output_set_commit(output_set *o) {
   /* rename() cannot replace a folder with a file: find that before the
    * first rename, so a failure leaves none of the set behind. */
   for (int i = 0; i < o->n; i++) {
     struct stat st;
     if (stat(o->final_path[i], &st) == 0 && S_ISDIR(st.st_mode)) {
       message_error("cannot replace '%s': it is a folder", o->final_path[i]);
-      outset_abort(o);
+      output_set_abort(o);
       return -1;
     }
   }
@@ -84,12 +84,12 @@ int outset_commit(outset *o) {
   return 0;
 }
 
-void outset_abort(outset *o) {
+void output_set_abort(output_set *o) {
   for (int i = 0; i < o->n; i++) remove(o->temp_path[i]);
   o->n = 0;
 }
 
-void outset_error(const outset *o, const char *msg) {
+void output_set_error(const output_set *o, const char *msg) {
   char out[2 * OUT_PATH_MAX];
   size_t w = 0;
   while (*msg && w + 1 < sizeof out) {
