@@ -16,7 +16,7 @@ int fk_ground_has_tangent(const fk_frames *f, size_t i) {
 }
 
 /* The grade in percent at unit tangent T, and its bar for a tangent
- * error d (ground_report.h): the true elevation lies within theta =
+ * error d (ground.h): the true elevation lies within theta =
  * 2 asin(d / 2) of e = atan2(T_z, |T_h|). The rounding of the grade
  * itself, a few eps of (1 + G^2) (atan2, tan), is added. */
 static double grade_percent(fk_vec3 T, double d, double *err) {
@@ -32,7 +32,7 @@ static double grade_percent(fk_vec3 T, double d, double *err) {
   return 100 * G;
 }
 
-/* The speed's bar at sample i (ground_report.h); NaN where it has none
+/* The speed's bar at sample i (ground.h); NaN where it has none
  * (energy mode with friction or drag). */
 static double speed_bar(const fk_frames *f, const double *speed, const fk_rider_opts *o,
                         size_t i, double z_release) {
