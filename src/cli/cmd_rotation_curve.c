@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "args.h"
+#include "json.h"
 #include "commands.h"
 #include "curve_options.h"
 #include "frenetkit/checks.h"
@@ -52,17 +53,32 @@ static int write_json(const char *path, const curve_options *o, const fk_rotcurv
     message_error("cannot create '%s': %s", path, strerror(errno));
     return -1;
   }
-  fprintf(f, "{\n  \"curve\": \"%s\",\n  \"params\": {", o->curve->name);
-  for (int i = 0; i < o->curve->nparams; i++)
-    fprintf(f, "%s\"%s\": %.17g", i ? ", " : "", o->curve->params[i].name, o->params[i]);
-  fprintf(f, "},\n  \"range\": [%.17g, %.17g],\n  \"samples\": %zu,\n", o->t0, o->t1, r->n);
-  fprintf(f, "  \"max_norm\": %.17g,\n  \"max_step_angle\": %.17g,\n", max_norm,
-          r->max_step_angle);
+  fputs("{\n  \"curve\": ", f);
+  json_str(f, o->curve->name);
+  fputs(",\n  \"params\": {", f);
+  for (int i = 0; i < o->curve->nparams; i++) {
+    fputs(i ? ", " : "", f);
+    json_str(f, o->curve->params[i].name);
+    fputs(": ", f);
+    json_num(f, o->params[i]);
+  }
+  fputs("},\n  \"range\": [", f);
+  json_num(f, o->t0);
+  fputs(", ", f);
+  json_num(f, o->t1);
+  fprintf(f, "],\n  \"samples\": %zu,\n  \"max_norm\": ", r->n);
+  json_num(f, max_norm);
+  fputs(",\n  \"max_step_angle\": ", f);
+  json_num(f, r->max_step_angle);
+  fputs(",\n", f);
   fprintf(f, "  \"closed\": %s,\n  \"lift_closed\": %s,\n", closed ? "true" : "false",
           !closed || !lift_defined ? "null"
           : fk_lift_closed(r->q[0], r->q[r->n - 1]) ? "true" : "false");
   fputs("  \"files\": [", f);
-  for (int i = 0; i < out->n; i++) fprintf(f, "%s\"%s\"", i ? ", " : "", out->final_path[i]);
+  for (int i = 0; i < out->n; i++) {
+    fputs(i ? ", " : "", f);
+    json_str(f, out->final_path[i]); /* a folder may be named q"x */
+  }
   fputs("]\n}\n", f);
   int bad = ferror(f);
   if (fclose(f) != 0 || bad) {

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "args.h"
+#include "json.h"
 #include "commands.h"
 #include "claims.h"
 
@@ -94,37 +95,21 @@ static int passes(const vresult *r) {
   return r->rel == VREL_GE ? r->value >= r->tolerance : r->value <= r->tolerance;
 }
 
-static void json_string(FILE *f, const char *s) {
-  fputc('"', f);
-  for (; *s; s++) {
-    unsigned char c = (unsigned char)*s;
-    if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
-    else if (c < 0x20) fprintf(f, "\\u%04x", c);
-    else fputc(c, f);
-  }
-  fputc('"', f);
-}
-
-static void json_number(FILE *f, double x) {
-  if (isfinite(x)) fprintf(f, "%.17g", x);
-  else fputs("null", f);
-}
-
 static void print_json_row(FILE *f, const vcheck *c, const vresult *r,
                            const vctx *ctx, const vstream *drawn, int first) {
   fputs(first ? "[\n  {" : ",\n  {", f);
-  fputs("\"id\": ", f); json_string(f, c->id);
-  fputs(", \"claim\": ", f); json_string(f, c->claim);
-  fputs(", \"value\": ", f); json_number(f, r->value);
-  fputs(", \"tolerance\": ", f); json_number(f, r->tolerance);
+  fputs("\"id\": ", f); json_str(f, c->id);
+  fputs(", \"claim\": ", f); json_str(f, c->claim);
+  fputs(", \"value\": ", f); json_num(f, r->value);
+  fputs(", \"tolerance\": ", f); json_num(f, r->tolerance);
   fprintf(f, ", \"relation\": \"%s\"", r->rel == VREL_GE ? ">=" : "<=");
   fprintf(f, ", \"pass\": %s", passes(r) ? "true" : "false");
-  fputs(", \"justification\": ", f); json_string(f, r->justification);
-  fputs(", \"note\": ", f); json_string(f, r->note);
+  fputs(", \"justification\": ", f); json_str(f, r->justification);
+  fputs(", \"note\": ", f); json_str(f, r->note);
   if (r->has_bar) {
-    fputs(", \"bar\": ", f); json_number(f, r->bar);
-    fputs(", \"bar_limit\": ", f); json_number(f, r->bar_limit);
-    fputs(", \"bar_ratio\": ", f); json_number(f, r->bar_ratio);
+    fputs(", \"bar\": ", f); json_num(f, r->bar);
+    fputs(", \"bar_limit\": ", f); json_num(f, r->bar_limit);
+    fputs(", \"bar_ratio\": ", f); json_num(f, r->bar_ratio);
     fprintf(f, ", \"bar_pass\": %s", bar_passes(r) ? "true" : "false");
   } else {
     fputs(", \"bar\": null, \"bar_limit\": null, \"bar_ratio\": null, \"bar_pass\": null", f);

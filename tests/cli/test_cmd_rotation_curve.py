@@ -53,6 +53,18 @@ def main():
         r, _ = rotation("homotopy", "-p", f"a={1 - n / 17}")
         if r["lift_closed"] is not True:
             fail(f"gamma[1 - {n}/17]: the class changed")
+    # The JSON names its files in JSON strings: a folder named q"x (issue 11:
+    # it was written unescaped, and the file did not parse) comes back as is.
+    d = os.path.join(tempfile.mkdtemp(), 'q"x')
+    os.mkdir(d)
+    expect(["rotation-curve", "ellipse", "-o", d], 0)
+    try:
+        with open(os.path.join(d, "ellipse_rotation.json")) as f:
+            files = json.load(f)["files"]
+        if not files or not all(os.path.dirname(x) == d for x in files):
+            fail(f"rotation-curve -o 'q\"x': files {files}")
+    except ValueError as e:
+        fail(f"rotation-curve -o 'q\"x': the JSON does not parse: {e}")
     expect(["rotation-curve", "--list"], 0, stdout_has="ellipse")
     expect(["rotation-curve", "ellipse", "-p", "a=2"], 2, stderr_has="leaves the ball B3(pi)")
     expect(["rotation-curve", "spiral"], 2, stderr_has="unknown curve 'spiral'")
