@@ -11,8 +11,10 @@ Checks:
   * rider_speed, rider_time, g_vertical, g_lateral, g_longitudinal and their
     _error arrays (1 component), rider_up, rider_left (3), weightless (1),
     one tuple per point, finite;
-  * the rider's frame: |up| = 1, up . T = 0, left = up x T (orthonormalised
-    in double precision: 1e-12, as for the Frenet frame);
+  * the rider's frame: |up| = |left| = 1, up . left = 0 (orthonormalised
+    in double precision: 1e-12, as for the Frenet frame), and its front
+    left x up is T within T's bar (+ 1e-5: a NoLimits 2 file's Front
+    vectors are the rider's tangent, rider.h);
   * with --energy V0 (frictionless, no drag): the speed from energy
     conservation recomputed here from the points' heights,
     v^2 = V0^2 - 2 g (z - z_r), z_r the release height (the first point, or
@@ -47,7 +49,7 @@ def check_ride(ck, path, energy, lift, png_path):
     reader, pd = load(path)
     n = pd.GetNumberOfPoints()
     arrays = point_arrays(pd)
-    for name, ncomp in RIDE_ARRAYS + [("T", 3)]:
+    for name, ncomp in RIDE_ARRAYS + [("T", 3), ("tangent_error", 1)]:
         if ck.check(name in arrays, where, f"missing point array {name}"):
             a, _ = arrays[name]
             ck.check(a.GetNumberOfComponents() == ncomp and a.GetNumberOfTuples() == n, where,
@@ -56,12 +58,23 @@ def check_ride(ck, path, energy, lift, png_path):
     all_finite(ck, where, pd, arrays)
     if ck.failures:
         return
-    v = {k: arrays[k][1].astype(np.float64) for k, _ in RIDE_ARRAYS + [("T", 3)]}
+    v = {k: arrays[k][1].astype(np.float64)
+         for k, _ in RIDE_ARRAYS + [("T", 3), ("tangent_error", 1)]}
     up, left, T = v["rider_up"], v["rider_left"], v["T"]
-    e = np.maximum.reduce([np.abs(np.linalg.norm(up, axis=1) - 1), np.abs(np.sum(up * T, axis=1)),
-                           np.linalg.norm(np.cross(up, T) - left, axis=1)])
+    # The rider's frame [front, left, up] is orthonormal, and its front =
+    # left x up is the track's tangent: the fitted T, or a file's Front
+    # vectors (rider.h, "Given tangents"), which agree with T within its
+    # bar (plus FK_NL2_FRONT_ERROR 1e-5)
+    front = np.cross(left, up)
+    e = np.maximum.reduce([np.abs(np.linalg.norm(up, axis=1) - 1),
+                           np.abs(np.linalg.norm(left, axis=1) - 1),
+                           np.abs(np.sum(up * left, axis=1))])
     i = int(np.argmax(e))
     ck.check(e[i] <= TOL_FRAME, where, f"the rider's frame is not orthonormal: {e[i]:.3g} at {i}")
+    d = np.linalg.norm(front - T, axis=1) - v["tangent_error"].reshape(-1) - 1e-5
+    i = int(np.argmax(d))
+    ck.check(d[i] <= TOL_FRAME, where, f"the rider's front (left x up) is off T by "
+             f"{d[i]:.3g} beyond T's bar at {i}")
     t = v["rider_time"][:, 0]
     ck.check(np.all(np.diff(t) >= 0), where, "rider_time decreases")
     if energy is not None:
