@@ -12,6 +12,7 @@ endif()
 option(FK_WERROR "Treat warnings as errors (CI)" OFF)
 option(FK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FK_WITH_VTK "Build the VTK adapter and the frenetkit CLI" ON)
+option(FK_WITH_PARAVIEW "Build the ParaView plugin FrenetKit where ParaView's development files are found" ON)
 option(BUILD_SHARED_LIBS "Build shared libraries (default: static)" OFF)
 
 set(FK_WARNINGS -Wall -Wextra -Wpedantic -Wfloat-conversion -Wshadow)
@@ -81,6 +82,11 @@ if(FK_WITH_VTK)
   # The geodesic, rhumb and aircraft commands use the GeographicLib adapter.
   target_link_libraries(frenetkit_cli PRIVATE frenetkit_geo)
   add_subdirectory(bench)
+  # Not under the sanitizers: pvbatch, which loads the plugin, is not
+  # instrumented, and an instrumented plugin cannot be loaded into it.
+  if(FK_WITH_PARAVIEW AND NOT FK_SANITIZE)
+    add_subdirectory(src/paraview)
+  endif()
 endif()
 
 # ---- install and export ------------------------------------------------------

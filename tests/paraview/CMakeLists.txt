@@ -160,3 +160,21 @@ else()
     COMMAND ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_BINARY_DIR}/missing_paraview.cmake)
 endif()
 set_tests_properties(paraview.scene PROPERTIES FIXTURES_REQUIRED fk_pv_cli_outputs TIMEOUT 300)
+
+# The ParaView plugin (src/paraview), loaded from the build tree by pvbatch:
+# its Frenet Frames filter on a helix polyline against the closed form.
+if(TARGET FrenetKit AND FK_PVBATCH AND FK_XVFB_RUN)
+  add_test(NAME paraview.plugin_frenet_frames
+    COMMAND ${FK_XVFB_RUN} -a -s "-screen 0 1024x768x24 -noreset"
+      ${FK_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/check_plugin.py $<TARGET_FILE:FrenetKit>)
+  set_tests_properties(paraview.plugin_frenet_frames PROPERTIES TIMEOUT 300)
+  # the installed copy (tests/consumer installs the tree), found through
+  # PV_PLUGIN_PATH as a user would
+  add_test(NAME paraview.plugin_installed
+    COMMAND ${CMAKE_COMMAND} -E env
+      PV_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/consumer/prefix/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/FrenetKit
+      ${FK_XVFB_RUN} -a -s "-screen 0 1024x768x24 -noreset"
+      ${FK_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/check_plugin.py --autoload)
+  set_tests_properties(paraview.plugin_installed PROPERTIES TIMEOUT 300
+    FIXTURES_REQUIRED fk_installed)
+endif()

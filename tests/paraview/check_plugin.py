@@ -1,0 +1,74 @@
+"""ParaView loads the FrenetKit plugin and its Frenet Frames filter gives the
+helix's curvature and torsion within their bars (issue 12, first step).
+
+The helix (a cos t, a sin t, c t), a = 1, c = 0.5, sampled at 400 values of
+t on [0, 4 pi] as a PolyLineSource, has kappa = a / (a^2 + c^2) = 0.8 and
+tau = c / (a^2 + c^2) = 0.4 at every point (the chord length is not the arc
+length, but the frames do not depend on the parameter). Every point must
+have the truth inside its bar, and at order 8 on exact samples (the points
+are the doubles PolyLineSource keeps) the interior values within 1e-8
+relative: the fits' truncation at h = 0.03 is ~h^8 ~ 1e-12 and their
+rounding ~1e-11 (sample_diff.h). A second polyline of two points (too few
+for the order) is left out with a warning, NaN and degenerate, while the
+helix is still processed.
+
+usage: pvbatch check_plugin.py PLUGIN.so
+       PV_PLUGIN_PATH=DIR pvbatch check_plugin.py --autoload
+         (the installed plugin, found by ParaView itself in DIR)
+"""
+import math
+import sys
+
+from paraview import servermanager as sm
+from paraview.simple import AppendGeometry, LoadPlugin, PolyLineSource
+from paraview.vtk.numpy_interface import dataset_adapter as dsa
+
+A, C, N = 1.0, 0.5, 400
+KAPPA, TAU = A / (A * A + C * C), C / (A * A + C * C)
+TOL = 1e-8
+
+failures = 0
+
+
+def fail(msg):
+    global failures
+    failures += 1
+    print("FAIL:", msg)
+
+
+if sys.argv[1] == "--autoload":
+    from paraview.simple import _add_functions  # the autoloaded plugin's proxies
+    _add_functions(globals())
+else:
+    LoadPlugin(sys.argv[1], remote=False, ns=globals())
+ts = [4 * math.pi * i / (N - 1) for i in range(N)]
+pts = [v for t in ts for v in (A * math.cos(t), A * math.sin(t), C * t)]
+helix = PolyLineSource(Points=pts)
+short = PolyLineSource(Points=[10, 0, 0, 11, 0, 0])
+both = AppendGeometry(Input=[helix, short])
+ff = FrenetFrames(Input=both, Order=8)  # noqa: F821 (the plugin's)
+ff.UpdatePipeline()
+d = dsa.WrapDataObject(sm.Fetch(ff))
+pd = d.PointData
+for name in ("T", "N", "B", "curvature", "torsion", "curvature_error", "torsion_error",
+             "tangent_error", "frame_error", "speed", "arclength", "degenerate"):
+    if name not in pd.keys():
+        fail(f"no point array {name}")
+if failures == 0:
+    k, tau, ke, te, deg = (pd[x] for x in ("curvature", "torsion", "curvature_error",
+                                            "torsion_error", "degenerate"))
+    worst = 0.0
+    for i in range(N):
+        if deg[i] or not (abs(k[i] - KAPPA) <= ke[i]) or not (abs(tau[i] - TAU) <= te[i]):
+            fail(f"point {i}: kappa {k[i]} +- {ke[i]}, tau {tau[i]} +- {te[i]}, degenerate "
+                 f"{deg[i]}; truth {KAPPA}, {TAU}")
+            break
+        if 10 <= i < N - 10:
+            worst = max(worst, abs(k[i] / KAPPA - 1), abs(tau[i] / TAU - 1))
+    if not worst <= TOL:
+        fail(f"interior relative error {worst:.3g} > {TOL:g}")
+    if not (deg[N] == 1 and deg[N + 1] == 1 and math.isnan(k[N])):
+        fail(f"the two-point polyline: degenerate {deg[N]}, {deg[N + 1]}, kappa {k[N]}")
+    print(f"check_plugin: helix worst interior relative error {worst:.3g}")
+print(f"check_plugin: {failures} failure(s)")
+sys.exit(failures)
