@@ -3,26 +3,29 @@
 # ParaView's development files (Debian's paraview-dev 5.11), by default
 # wherever they are found.
 #
-# Only RemotingCore is asked for: with no COMPONENTS, find_package(ParaView)
-# requires every third-party package of every ParaView module (Qt, FFMPEG,
-# HDF5, GDAL, ...: 17 Debian packages beyond the project's); a filter with
-# server-manager XML needs none of them. MPI: openmpi-bin puts mpicc on the
-# machine without mpi.h, and FindMPI then fails hard although MPI is only an
-# optional dependency of RemotingCore; without mpi.h an empty MPI::MPI_C
-# stands in (the plugin still links ParaView's libmpi through ParaView).
-find_path(FK_MPI_INCLUDE_DIR mpi.h
-  PATHS /usr/lib/x86_64-linux-gnu/openmpi/include /usr/include/x86_64-linux-gnu/mpich
-  NO_DEFAULT_PATH)
-if(NOT FK_MPI_INCLUDE_DIR AND NOT TARGET MPI::MPI_C)
-  set(CMAKE_DISABLE_FIND_PACKAGE_MPI ON)
-  add_library(MPI::MPI_C INTERFACE IMPORTED)
+# Whether find_package(ParaView) works here is asked first in a separate
+# CMake run (probe/): a ParaView package whose own dependencies are missing
+# fails with a fatal error, which would stop the whole configuration; the
+# plugin is then left out, with the reason, and the rest builds.
+if(NOT DEFINED CACHE{FK_PARAVIEW_USABLE})
+  execute_process(
+    COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/probe -B ${CMAKE_CURRENT_BINARY_DIR}/probe
+            -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+    RESULT_VARIABLE _fk_probe OUTPUT_FILE ${CMAKE_CURRENT_BINARY_DIR}/probe.log
+    ERROR_FILE ${CMAKE_CURRENT_BINARY_DIR}/probe.log)
+  if(_fk_probe EQUAL 0)
+    set(FK_PARAVIEW_USABLE ON CACHE INTERNAL "find_package(ParaView) works")
+  else()
+    set(FK_PARAVIEW_USABLE OFF CACHE INTERNAL "find_package(ParaView) works")
+  endif()
 endif()
-find_package(ParaView 5.11 QUIET COMPONENTS RemotingCore)
-if(NOT ParaView_FOUND)
-  message(STATUS "frenetkit: no ParaView development files (Debian: paraview-dev): "
-                 "the plugin FrenetKit is not built")
+if(NOT FK_PARAVIEW_USABLE)
+  message(STATUS "frenetkit: ParaView's development files are missing or incomplete "
+                 "(${CMAKE_CURRENT_BINARY_DIR}/probe.log): the plugin FrenetKit is not built "
+                 "(once they are installed: cmake -U FK_PARAVIEW_USABLE)")
   return()
 endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/find_paraview.cmake)
 message(STATUS "frenetkit: ParaView ${ParaView_VERSION} (plugin FrenetKit)")
 set(PARAVIEW_USE_QT OFF)
 
