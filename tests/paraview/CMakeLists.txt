@@ -168,6 +168,15 @@ if(TARGET FrenetKit AND FK_PVBATCH AND FK_XVFB_RUN)
     COMMAND ${FK_XVFB_RUN} -a -s "-screen 0 1024x768x24 -noreset"
       ${FK_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/check_plugin.py $<TARGET_FILE:FrenetKit>)
   set_tests_properties(paraview.plugin_frenet_frames PROPERTIES TIMEOUT 300)
+  # the same under MPI, two ranks (ParaView's mpiexec, openmpi-bin)
+  find_program(FK_MPIEXEC mpiexec)
+  if(FK_MPIEXEC)
+    add_test(NAME paraview.plugin_frenet_frames_mpi
+      COMMAND ${FK_XVFB_RUN} -a -s "-screen 0 1024x768x24 -noreset"
+        ${FK_MPIEXEC} --allow-run-as-root -np 2
+        ${FK_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/check_plugin.py $<TARGET_FILE:FrenetKit>)
+    set_tests_properties(paraview.plugin_frenet_frames_mpi PROPERTIES TIMEOUT 300)
+  endif()
   # the installed copy (tests/consumer installs the tree), found through
   # PV_PLUGIN_PATH as a user would
   add_test(NAME paraview.plugin_installed

@@ -13,6 +13,7 @@ for the order) is left out with a warning, NaN and degenerate, while the
 helix is still processed.
 
 usage: pvbatch check_plugin.py PLUGIN.so
+       mpiexec -np 2 pvbatch check_plugin.py PLUGIN.so   (the same, in parallel)
        PV_PLUGIN_PATH=DIR pvbatch check_plugin.py --autoload
          (the installed plugin, found by ParaView itself in DIR)
 """
@@ -51,7 +52,8 @@ ff.UpdatePipeline()
 d = dsa.WrapDataObject(sm.Fetch(ff))
 pd = d.PointData
 for name in ("T", "N", "B", "curvature", "torsion", "curvature_error", "torsion_error",
-             "tangent_error", "frame_error", "speed", "arclength", "degenerate"):
+             "tangent_error", "frame_error", "speed", "arclength", "quaternion",
+             "rotation_vector", "darboux", "degenerate"):
     if name not in pd.keys():
         fail(f"no point array {name}")
 if failures == 0:
@@ -67,8 +69,26 @@ if failures == 0:
             worst = max(worst, abs(k[i] / KAPPA - 1), abs(tau[i] / TAU - 1))
     if not worst <= TOL:
         fail(f"interior relative error {worst:.3g} > {TOL:g}")
+    # the quaternion is the frame's (R[q] = [T N B], (23.32)) and continuous
+    q, T, Nn, B = pd["quaternion"], pd["T"], pd["N"], pd["B"]
+    for i in range(N):
+        a, b, c, dd = (float(x) for x in q[i])
+        R = [[a*a + b*b - c*c - dd*dd, 2 * (b*c - a*dd), 2 * (b*dd + a*c)],
+             [2 * (b*c + a*dd), a*a - b*b + c*c - dd*dd, 2 * (c*dd - a*b)],
+             [2 * (b*dd - a*c), 2 * (c*dd + a*b), a*a - b*b - c*c + dd*dd]]
+        cols = (T[i], Nn[i], B[i])
+        err = max(abs(R[r][col] - float(cols[col][r])) for r in range(3) for col in range(3))
+        if not err <= 1e-12:  # a few eps: R[q] of a unit q from the frame itself
+            fail(f"point {i}: R[quaternion] differs from [T N B] by {err:.3g}")
+            break
+        if i and sum(float(x) * float(y) for x, y in zip(q[i], q[i - 1])) < 0:
+            fail(f"point {i}: the quaternion's sign flips")
+            break
     if not (deg[N] == 1 and deg[N + 1] == 1 and math.isnan(k[N])):
         fail(f"the two-point polyline: degenerate {deg[N]}, {deg[N + 1]}, kappa {k[N]}")
     print(f"check_plugin: helix worst interior relative error {worst:.3g}")
 print(f"check_plugin: {failures} failure(s)")
-sys.exit(failures)
+# Under mpiexec an exit before the end of the script leaves the other ranks
+# waiting (mpiexec then fails anyway): exit only to report failures.
+if failures:
+    sys.exit(failures)

@@ -7,8 +7,8 @@
         Each polyline is one curve, sampled on its chord length and differentiated
         by least-squares fits whose window and order each sample chooses from the
         data. Adds the point arrays T, N (the active normals), B, curvature, torsion,
-        curvature_error, torsion_error, tangent_error, frame_error, speed, arclength
-        and degenerate (1 where the curvature is zero within its bar: no frame).
+        curvature_error, torsion_error, tangent_error, frame_error, speed, arclength,
+        quaternion (scalar first, sign-continuous), rotation_vector, darboux and degenerate (1 where the curvature is zero within its bar: no frame).
         Every value is within its _error of the truth; a point on no polyline is NaN.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">

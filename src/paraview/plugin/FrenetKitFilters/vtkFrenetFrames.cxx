@@ -66,6 +66,9 @@ int vtkFrenetFrames::RequestData(
   vtkDoubleArray* F_e = add_array(pd, "frame_error", 1, n);
   vtkDoubleArray* speed = add_array(pd, "speed", 1, n);
   vtkDoubleArray* arc = add_array(pd, "arclength", 1, n);
+  vtkDoubleArray* quat = add_array(pd, "quaternion", 4, n);
+  vtkDoubleArray* rotvec = add_array(pd, "rotation_vector", 3, n);
+  vtkDoubleArray* darboux = add_array(pd, "darboux", 3, n);
   vtkNew<vtkUnsignedCharArray> degenerate;
   degenerate->SetName("degenerate");
   degenerate->SetNumberOfTuples(n);
@@ -114,9 +117,9 @@ int vtkFrenetFrames::RequestData(
     for (vtkIdType j = 0; j < m; j++)
     {
       const vtkIdType id = ids->GetId(j);
-      const fk_vec3 v[3] = { f.T[j], f.N[j], f.B[j] };
-      vtkDoubleArray* a[3] = { T, N, B };
-      for (int k = 0; k < 3; k++)
+      const fk_vec3 v[5] = { f.T[j], f.N[j], f.B[j], f.rotation_vector[j], f.darboux[j] };
+      vtkDoubleArray* a[5] = { T, N, B, rotvec, darboux };
+      for (int k = 0; k < 5; k++)
         a[k]->SetTuple3(id, v[k].x, v[k].y, v[k].z);
       kappa->SetValue(id, f.curvature[j]);
       tau->SetValue(id, f.torsion[j]);
@@ -126,6 +129,8 @@ int vtkFrenetFrames::RequestData(
       F_e->SetValue(id, f.frame_error[j]);
       speed->SetValue(id, f.speed[j]);
       arc->SetValue(id, f.arclength[j]);
+      const fk_quat q = f.quaternion[j]; // scalar first, sign-continuous along the line
+      quat->SetTuple4(id, q.a, q.b, q.c, q.d);
       degenerate->SetValue(id, f.degenerate[j]);
     }
     fk_frames_free(&f);

@@ -11,7 +11,9 @@
  * warning, as is one with too few points for the order. The output is the
  * input with the point arrays T, N (the active normals), B, curvature,
  * torsion, curvature_error, torsion_error, tangent_error, frame_error,
- * speed, arclength and degenerate added; points on no polyline (or on one
+ * speed, arclength, quaternion (scalar first, sign-continuous along each
+ * polyline, frames.h), rotation_vector (in B3(pi)), darboux (tau T + kappa
+ * B) and degenerate added; points on no polyline (or on one
  * too short for the order) get NaN and degenerate = 1. A point shared by
  * two polylines takes the last one's values. The input's own arrays pass
  * through. */
