@@ -10,7 +10,8 @@ are the doubles PolyLineSource keeps) the interior values within 1e-8
 relative: the fits' truncation at h = 0.03 is ~h^8 ~ 1e-12 and their
 rounding ~1e-11 (sample_diff.h). A second polyline of two points (too few
 for the order) is left out with a warning, NaN and degenerate, while the
-helix is still processed.
+helix is still processed. The Frenet Curve source's helix (the catalog's,
+the same kappa and tau) likewise, to 1e-10.
 
 usage: pvbatch check_plugin.py PLUGIN.so
        mpiexec -np 2 pvbatch check_plugin.py PLUGIN.so   (the same, in parallel)
@@ -87,6 +88,26 @@ if failures == 0:
     if not (deg[N] == 1 and deg[N + 1] == 1 and math.isnan(k[N])):
         fail(f"the two-point polyline: degenerate {deg[N]}, {deg[N + 1]}, kappa {k[N]}")
     print(f"check_plugin: helix worst interior relative error {worst:.3g}")
+# The Frenet Curve source: the catalog helix (a = b = 1, c = 0.5: the same
+# kappa and tau) by the verified step search, every sample inside its bar,
+# and to 1e-10 relative (order 8 reaches ~1e-12 here, frames.h).
+src = FrenetCurve(Curve="helix", Samples=500)  # noqa: F821 (the plugin's)
+src.UpdatePipeline()
+h = dsa.WrapDataObject(sm.Fetch(src)).PointData
+if "curvature" not in h.keys():
+    fail("Frenet Curve: no curvature array")
+else:
+    worst = 0.0
+    for i in range(len(h["curvature"])):
+        k, e, t, te = (float(h[x][i]) for x in ("curvature", "curvature_error", "torsion",
+                                                 "torsion_error"))
+        if not (abs(k - KAPPA) <= e and abs(t - TAU) <= te):
+            fail(f"Frenet Curve point {i}: kappa {k} +- {e}, tau {t} +- {te}")
+            break
+        worst = max(worst, abs(k / KAPPA - 1), abs(t / TAU - 1))
+    if not worst <= 1e-10:
+        fail(f"Frenet Curve: relative error {worst:.3g} > 1e-10")
+    print(f"check_plugin: Frenet Curve helix worst relative error {worst:.3g}")
 print(f"check_plugin: {failures} failure(s)")
 # Under mpiexec an exit before the end of the script leaves the other ranks
 # waiting (mpiexec then fails anyway): exit only to report failures.

@@ -1,4 +1,41 @@
 <ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+    <SourceProxy name="FrenetCurve" class="vtkFrenetCurve" label="Frenet Curve">
+      <Documentation
+        long_help="A curve of frenetkit's catalog as a polyline with its Frenet frames, curvature and torsion, and their error bars."
+        short_help="A catalog curve with its Frenet frames and error bars.">
+        The curve is sampled at Samples points of its Range and differentiated by
+        the library's verified step search (as frenetkit analyze does). The arrays
+        are those of the Frenet Frames filter.
+      </Documentation>
+      <StringVectorProperty name="Curve" command="SetCurve" number_of_elements="1" default_values="helix">
+        <StringListDomain name="list">
+          <String value="helix"/>
+          <String value="twisted_cubic"/>
+          <String value="viviani"/>
+          <String value="line"/>
+          <String value="coaster"/>
+        </StringListDomain>
+        <Documentation>The catalog curve (its parameters keep their defaults).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Samples" command="SetSamples" number_of_elements="1" default_values="1000">
+        <IntRangeDomain name="range" min="2"/>
+        <Documentation>The number of samples, equally spaced in the parameter.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Range" command="SetRange" number_of_elements="2" default_values="0 0">
+        <Documentation>The parameter range t0 t1; 0 0 takes the curve's own.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Order" command="SetOrder" number_of_elements="1" default_values="8">
+        <EnumerationDomain name="enum">
+          <Entry value="2" text="2"/>
+          <Entry value="4" text="4"/>
+          <Entry value="6" text="6"/>
+          <Entry value="8" text="8"/>
+        </EnumerationDomain>
+        <Documentation>The order of the finite differences.</Documentation>
+      </IntVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
   <ProxyGroup name="filters">
     <SourceProxy name="FrenetFrames" class="vtkFrenetFrames" label="Frenet Frames">
       <Documentation
